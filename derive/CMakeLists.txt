@@ -1,0 +1,24 @@
+# derive: the library (one layer a file, see src/) and the thin command-line program.
+add_library(derive_lib STATIC
+  src/diagnostics.cpp
+  src/expression_parser.cpp
+  src/toml_access.cpp
+  src/model.cpp
+  src/model_file.cpp
+  src/trig_canonical.cpp
+  src/mechanics.cpp
+  src/structural_checks.cpp
+  src/expression_diff.cpp
+  src/paper.cpp
+  src/paper_diff.cpp
+  src/report.cpp
+  src/atomic_write.cpp
+  src/commands.cpp
+)
+target_include_directories(derive_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(derive_lib PUBLIC PkgConfig::GINAC PkgConfig::CLN Eigen3::Eigen tomlplusplus::tomlplusplus
+                      PRIVATE derive_warnings)
+target_compile_definitions(derive_lib PUBLIC DERIVE_VERSION="${PROJECT_VERSION}")
+
+add_executable(derive main.cpp)
+target_link_libraries(derive PRIVATE derive_lib CLI11::CLI11 derive_warnings)

@@ -1,0 +1,61 @@
+// derive: from a mechanical model file to verified equations of motion and embeddable code.
+#include <CLI/CLI.hpp>
+
+#include <ginac/ginac.h>
+
+#include <iostream>
+
+#include "src/atomic_write.hpp"
+#include "src/commands.hpp"
+#include "src/diagnostics.hpp"
+
+#ifndef DERIVE_VERSION
+#define DERIVE_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+    using namespace derive;
+    CLI::App app{"derive " DERIVE_VERSION ": Lagrangian mechanics from a model file — equations, checks against a paper, C++ code",
+                 "derive"};
+    app.set_version_flag("--version", std::string(DERIVE_VERSION));
+    app.require_subcommand(1);
+    CommonOptions common;
+    app.add_flag("-v,--verbose", common.verbose, "Print the time of each stage on stderr");
+
+    EquationsOptions eq;
+    CLI::App* equations = app.add_subcommand("equations", "Print K, U, L, the equations of motion, M, C and G");
+    equations->add_option("MODEL", eq.model, "Model file (TOML)")->required();
+    equations->add_option("--paper", eq.paper, "Paper transcription: cite its equation numbers");
+    equations->add_option("--format", eq.format, "text, latex or markdown")->check(CLI::IsMember({"text", "latex", "markdown"}));
+    equations->add_option("-o,--output", eq.output, "Write the report to this file instead of stdout");
+
+    CheckOptions check;
+    CLI::App* check_cmd = app.add_subcommand("check", "Compare a paper's printed equations with the derivation, term by term");
+    check_cmd->add_option("MODEL", check.model, "Model file (TOML)")->required();
+    check_cmd->add_option("PAPER", check.paper, "Transcription of the paper's equations (TOML)")->required();
+    check_cmd->add_flag("--json", check.json, "Print the result as JSON");
+    check_cmd->footer("Exit status: 0 when nothing differs, 1 when something differs, 2 on error.");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return code == 0 ? exit_ok : exit_error;
+    }
+
+    // GiNaC and CLN report errors without positions; every exception stops here with a
+    // message and status 2, never as an abort.
+    try {
+        if (*equations) return run_equations(common, eq);
+        if (*check_cmd) return run_check(common, check);
+    } catch (const InputError& e) {
+        std::cerr << e.what() << "\n";
+    } catch (const OutputError& e) {
+        std::cerr << "derive: error: " << e.what() << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "derive: internal error: " << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "derive: internal error: unknown exception\n";
+    }
+    return exit_error;
+}

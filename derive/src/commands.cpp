@@ -1,0 +1,103 @@
+// Wiring of the layers for each subcommand: load → derive → check or report → output.
+#include "commands.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "atomic_write.hpp"
+#include "mechanics.hpp"
+#include "model_file.hpp"
+#include "paper.hpp"
+#include "paper_diff.hpp"
+#include "report.hpp"
+#include "structural_checks.hpp"
+
+namespace derive {
+namespace {
+
+/// Prints the time of each stage to stderr with --verbose.
+class StageTimer {
+public:
+    explicit StageTimer(bool on) : on_(on), last_(std::chrono::steady_clock::now()), start_(last_) {}
+    void stage(const char* name) {
+        if (!on_) return;
+        auto now = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "derive: %-22s %8.2f ms\n", name, std::chrono::duration<double, std::milli>(now - last_).count());
+        last_ = now;
+    }
+    ~StageTimer() {
+        if (on_)
+            std::fprintf(stderr, "derive: %-22s %8.2f ms\n", "total",
+                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
+    }
+
+private:
+    bool on_;
+    std::chrono::steady_clock::time_point last_, start_;
+};
+
+void emit(const std::string& text, const std::string& output) {
+    if (output.empty() || output == "-") {
+        std::cout << text;
+        std::cout.flush();
+    } else {
+        write_files_atomically({{output, text}});
+    }
+}
+
+}  // namespace
+
+int run_equations(const CommonOptions& common, const EquationsOptions& options) {
+    StageTimer timer(common.verbose);
+    Model model = load_model_file(options.model);
+    timer.stage("load model");
+    Mechanics mech = derive_mechanics(model);
+    timer.stage("derive");
+    std::unique_ptr<Paper> paper;
+    if (!options.paper.empty()) {
+        paper = std::make_unique<Paper>(load_paper_file(options.paper, model, named_quantities(model, mech)));
+        timer.stage("load paper");
+    }
+    ReportFormat format = options.format == "latex" ? ReportFormat::latex
+                          : options.format == "markdown" ? ReportFormat::markdown
+                                                         : ReportFormat::text;
+    emit(equations_report(model, mech, paper.get(), format), options.output);
+    timer.stage("report");
+    return exit_ok;
+}
+
+int run_check(const CommonOptions& common, const CheckOptions& options) {
+    StageTimer timer(common.verbose);
+    Model model = load_model_file(options.model);
+    timer.stage("load model");
+    Mechanics mech = derive_mechanics(model);
+    timer.stage("derive");
+    Paper paper = load_paper_file(options.paper, model, named_quantities(model, mech));
+    timer.stage("load paper");
+    PaperDiff diff = diff_against_paper(model, mech, paper);
+    timer.stage("diff");
+    std::vector<CheckResult> checks = structural_checks(model, mech);
+    timer.stage("structural checks");
+    bool structure_ok = true;
+    for (const auto& c : checks) structure_ok = structure_ok && c.passed;
+    if (options.json) {
+        std::string json = to_json(diff);
+        // Structural checks ride along as one more member of the same object.
+        json.erase(json.find_last_of('}'));
+        json += ", \"structural_checks\": [";
+        for (std::size_t i = 0; i < checks.size(); ++i)
+            json += std::string(i ? ", " : "") + "{\"check\": " + json_string(checks[i].name) +
+                    ", \"passed\": " + (checks[i].passed ? "true" : "false") + ", \"detail\": " + json_string(checks[i].detail) + "}";
+        json += "]}\n";
+        std::cout << json;
+    } else {
+        std::cout << to_text(diff) << "\nstructural checks of the derivation:\n";
+        for (const auto& c : checks)
+            std::cout << "  " << (c.passed ? "ok    " : "FAILED") << " " << c.name << (c.detail.empty() ? "" : ": " + c.detail) << "\n";
+    }
+    timer.stage("print");
+    return diff.any_differs() || !structure_ok ? exit_differs : exit_ok;
+}
+
+}  // namespace derive

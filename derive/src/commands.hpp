@@ -1,0 +1,26 @@
+// The subcommands of `derive`, each a function from parsed options to an exit status.
+#pragma once
+
+#include <string>
+
+namespace derive {
+
+/// Exit statuses, as diff(1): 0 nothing differs, 1 something differs, 2 trouble.
+enum ExitStatus { exit_ok = 0, exit_differs = 1, exit_error = 2 };
+
+struct CommonOptions {
+    bool verbose = false;  // stage timings on stderr
+};
+
+struct EquationsOptions {
+    std::string model, paper, format = "text", output;
+};
+int run_equations(const CommonOptions& common, const EquationsOptions& options);
+
+struct CheckOptions {
+    std::string model, paper;
+    bool json = false;
+};
+int run_check(const CommonOptions& common, const CheckOptions& options);
+
+}  // namespace derive

@@ -1,0 +1,98 @@
+// Canonical differences and the terms found on one side only.
+#include "expression_diff.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace derive {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+
+std::string format_expression(const ex& e) {
+    std::ostringstream s;
+    s << e;
+    return s.str();
+}
+
+std::string format_matrix(const matrix& m) {
+    if (m.rows() == 1 && m.cols() == 1) return format_expression(m(0, 0));
+    std::string out = "[";
+    for (unsigned i = 0; i < m.rows(); ++i) {
+        if (i) out += ", ";
+        if (m.cols() == 1) {
+            out += format_expression(m(i, 0));
+            continue;
+        }
+        out += "[";
+        for (unsigned j = 0; j < m.cols(); ++j) out += (j ? ", " : "") + format_expression(m(i, j));
+        out += "]";
+    }
+    return out + "]";
+}
+
+namespace {
+
+std::string prefix(const matrix& m, unsigned i, unsigned j) {
+    if (m.rows() == 1 && m.cols() == 1) return "";
+    if (m.cols() == 1) return "[" + std::to_string(i) + "] ";
+    return "[" + std::to_string(i) + "," + std::to_string(j) + "] ";
+}
+
+// Terms of x not matched by an equal term of y (as multisets).
+std::vector<ex> unmatched(const std::vector<ex>& x, std::vector<ex> y) {
+    std::vector<ex> out;
+    for (const ex& t : x) {
+        auto it = std::find_if(y.begin(), y.end(), [&](const ex& u) { return (t - u).is_zero(); });
+        if (it == y.end()) {
+            out.push_back(t);
+        } else {
+            y.erase(it);
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+TermDiff compare_terms(const TrigCanonical& trig, const matrix& a, const matrix& b) {
+    TermDiff d;
+    if (a.rows() != b.rows() || a.cols() != b.cols()) {
+        d.difference = "shapes differ: " + std::to_string(a.rows()) + "x" + std::to_string(a.cols()) + " against " +
+                       std::to_string(b.rows()) + "x" + std::to_string(b.cols());
+        d.only_in_a.push_back(format_matrix(a));
+        d.only_in_b.push_back(format_matrix(b));
+        return d;
+    }
+    matrix diff(a.rows(), a.cols());
+    d.equal = true;
+    for (unsigned i = 0; i < a.rows(); ++i)
+        for (unsigned j = 0; j < a.cols(); ++j) {
+            diff(i, j) = trig.simplest(a(i, j) - b(i, j));
+            if (!trig.is_zero(diff(i, j))) d.equal = false;
+        }
+    d.difference = d.equal ? "0" : format_matrix(diff);
+    if (d.equal) return d;
+    for (unsigned i = 0; i < a.rows(); ++i)
+        for (unsigned j = 0; j < a.cols(); ++j) {
+            if (diff(i, j).is_zero()) continue;
+            // Both normal forms are canonical; report in the one where fewer terms differ.
+            std::vector<ex> best_a, best_b;
+            bool first = true;
+            for (bool in_cos : {false, true}) {
+                auto form = [&](const ex& e) { return in_cos ? trig.canonical_in_cos(e) : trig.canonical(e); };
+                std::vector<ex> ta = terms_of(form(a(i, j))), tb = terms_of(form(b(i, j)));
+                std::vector<ex> ua = unmatched(ta, tb), ub = unmatched(tb, ta);
+                if (first || ua.size() + ub.size() < best_a.size() + best_b.size()) {
+                    best_a = ua;
+                    best_b = ub;
+                    first = false;
+                }
+            }
+            for (const ex& t : best_a) d.only_in_a.push_back(prefix(a, i, j) + format_expression(t));
+            for (const ex& t : best_b) d.only_in_b.push_back(prefix(a, i, j) + format_expression(t));
+        }
+    return d;
+}
+
+}  // namespace derive

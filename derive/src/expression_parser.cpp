@@ -1,0 +1,218 @@
+// Recursive-descent parser: expression := sum; builds GiNaC expressions directly.
+#include "expression_parser.hpp"
+
+#include <cctype>
+#include <functional>
+
+namespace derive {
+namespace {
+
+using GiNaC::ex;
+
+const std::map<std::string, std::function<ex(const ex&)>>& unary_functions() {
+    static const std::map<std::string, std::function<ex(const ex&)>> table = {
+        {"sin", [](const ex& x) { return GiNaC::sin(x); }},
+        {"cos", [](const ex& x) { return GiNaC::cos(x); }},
+        {"tan", [](const ex& x) { return GiNaC::tan(x); }},
+        {"sqrt", [](const ex& x) { return GiNaC::sqrt(x); }},
+        {"exp", [](const ex& x) { return GiNaC::exp(x); }},
+        {"log", [](const ex& x) { return GiNaC::log(x); }},
+        {"abs", [](const ex& x) { return GiNaC::abs(x); }},
+    };
+    return table;
+}
+
+class Parser {
+public:
+    Parser(const std::string& text, const SymbolTable& symbols, const SourcePos& start)
+        : text_(text), symbols_(symbols), start_(start) {}
+
+    ex parse() {
+        skip_space();
+        if (at_end()) fail(pos_, "empty expression");
+        ex e = sum();
+        skip_space();
+        if (!at_end()) fail(pos_, std::string("unexpected '") + text_[pos_] + "'");
+        return e;
+    }
+
+private:
+    [[noreturn]] void fail(std::size_t at, const std::string& what) const {
+        throw InputError(start_.shifted(static_cast<int>(at)), what + " in expression \"" + excerpt() + "\"");
+    }
+
+    std::string excerpt() const { return text_.size() <= 60 ? text_ : text_.substr(0, 57) + "..."; }
+
+    bool at_end() const { return pos_ >= text_.size(); }
+    void skip_space() {
+        while (!at_end() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+    }
+    bool accept(char c) {
+        skip_space();
+        if (!at_end() && text_[pos_] == c) {
+            ++pos_;
+            return true;
+        }
+        return false;
+    }
+
+    // Each nesting level goes through here, so the depth limit covers parentheses,
+    // unary signs and right-associative powers alike.
+    struct DepthGuard {
+        Parser& p;
+        explicit DepthGuard(Parser& parser) : p(parser) {
+            if (++p.depth_ > max_expression_depth)
+                p.fail(p.pos_, "expression nested deeper than " + std::to_string(max_expression_depth) + " levels");
+        }
+        ~DepthGuard() { --p.depth_; }
+    };
+
+    // GiNaC evaluates as it builds; 1/0 or 0^-1 throw here, reported at the operator.
+    template <class F>
+    ex guarded(std::size_t at, F&& build) const {
+        try {
+            return build();
+        } catch (const GiNaC::pole_error&) {
+            fail(at, "division by zero");
+        } catch (const std::exception& e) {
+            fail(at, std::string("cannot evaluate: ") + e.what());
+        }
+    }
+
+    ex sum() {
+        DepthGuard guard(*this);
+        ex result = product();
+        for (;;) {
+            skip_space();
+            std::size_t at = pos_;
+            if (accept('+')) {
+                ex rhs = product();
+                result = guarded(at, [&] { return result + rhs; });
+            } else if (accept('-')) {
+                ex rhs = product();
+                result = guarded(at, [&] { return result - rhs; });
+            } else {
+                return result;
+            }
+        }
+    }
+
+    ex product() {
+        ex result = unary();
+        for (;;) {
+            skip_space();
+            std::size_t at = pos_;
+            if (accept('*')) {
+                ex rhs = unary();
+                result = guarded(at, [&] { return result * rhs; });
+            } else if (accept('/')) {
+                ex rhs = unary();
+                result = guarded(at, [&] { return result / rhs; });
+            } else {
+                return result;
+            }
+        }
+    }
+
+    ex unary() {
+        DepthGuard guard(*this);
+        if (accept('-')) return -unary();
+        if (accept('+')) return unary();
+        return power();
+    }
+
+    ex power() {
+        ex base = primary();
+        skip_space();
+        std::size_t at = pos_;
+        if (accept('^')) {
+            ex exponent = unary();  // right associative: a^b^c = a^(b^c); a^-1 allowed
+            return guarded(at, [&] { return GiNaC::pow(base, exponent); });
+        }
+        return base;
+    }
+
+    ex primary() {
+        DepthGuard guard(*this);
+        skip_space();
+        if (at_end()) fail(pos_, "expression ends where a value was expected");
+        char c = text_[pos_];
+        if (c == '(') {
+            std::size_t open = pos_++;
+            ex e = sum();
+            if (!accept(')')) fail(at_end() ? open : pos_, "unbalanced '(': expected ')'");
+            return e;
+        }
+        if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
+        if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return identifier();
+        fail(pos_, std::string("unexpected '") + c + "'");
+    }
+
+    ex number() {
+        std::size_t begin = pos_;
+        std::string digits;
+        long decimals = 0;
+        bool point = false;
+        while (!at_end() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.')) {
+            if (text_[pos_] == '.') {
+                if (point) fail(pos_, "malformed number");
+                point = true;
+            } else {
+                digits += text_[pos_];
+                if (point) ++decimals;
+            }
+            ++pos_;
+        }
+        if (digits.empty()) fail(begin, "malformed number");
+        long exponent = 0;
+        if (!at_end() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+            std::size_t epos = pos_++;
+            int sign = 1;
+            if (!at_end() && (text_[pos_] == '+' || text_[pos_] == '-')) sign = text_[pos_++] == '-' ? -1 : 1;
+            std::string e;
+            while (!at_end() && std::isdigit(static_cast<unsigned char>(text_[pos_]))) e += text_[pos_++];
+            if (e.empty() || e.size() > 4) fail(epos, "malformed exponent in number");
+            exponent = sign * std::stol(e);
+        }
+        if (digits.size() > 40) fail(begin, "number has too many digits");
+        GiNaC::numeric value(digits.c_str());
+        long shift = exponent - decimals;
+        GiNaC::numeric ten(10);
+        value *= GiNaC::pow(ten, GiNaC::numeric(shift));
+        return value;
+    }
+
+    ex identifier() {
+        std::size_t begin = pos_;
+        while (!at_end() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_')) ++pos_;
+        std::string name = text_.substr(begin, pos_ - begin);
+        skip_space();
+        if (!at_end() && text_[pos_] == '(') {
+            auto f = unary_functions().find(name);
+            if (f == unary_functions().end()) fail(begin, "unknown function '" + name + "'");
+            ++pos_;
+            ex arg = sum();
+            if (accept(',')) fail(pos_ - 1, "function '" + name + "' takes one argument");
+            if (!accept(')')) fail(pos_, "expected ')' after the argument of '" + name + "'");
+            return guarded(begin, [&] { return f->second(arg); });
+        }
+        auto s = symbols_.find(name);
+        if (s != symbols_.end()) return s->second;
+        if (name == "Pi") return GiNaC::Pi;
+        fail(begin, "unknown symbol '" + name + "'");
+    }
+
+    const std::string& text_;
+    const SymbolTable& symbols_;
+    SourcePos start_;
+    std::size_t pos_ = 0;
+    int depth_ = 0;
+};
+
+}  // namespace
+
+GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols, const SourcePos& start) {
+    return Parser(text, symbols, start).parse();
+}
+
+}  // namespace derive

@@ -1,0 +1,27 @@
+// A strict parser for expressions in GiNaC's syntax, with exact error positions.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <string>
+
+#include "diagnostics.hpp"
+
+namespace derive {
+
+/// Names an expression may use, each bound to a GiNaC expression (usually a symbol).
+using SymbolTable = std::map<std::string, GiNaC::ex>;
+
+/// Deepest nesting of parentheses and operators accepted; far below the depth at which
+/// recursion would exhaust the stack (GiNaC's own parser crashes near 10 000 levels).
+inline constexpr int max_expression_depth = 256;
+
+/// Parses `text` (GiNaC syntax: + - * / ^, parentheses, sin cos tan sqrt exp log abs, Pi)
+/// against `symbols` only: an unknown name is an error, never a new symbol. Decimal
+/// literals become exact rationals (0.25 is 1/4) so that symbolic comparisons are exact.
+/// Errors are reported at `start` shifted by the column of the offending token.
+GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols,
+                           const SourcePos& start);
+
+}  // namespace derive

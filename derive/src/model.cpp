@@ -1,0 +1,70 @@
+// Symbol tables, parameter values and the canonical text of a validated model.
+#include "model.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace derive {
+
+SymbolTable Model::symbols() const {
+    SymbolTable table;
+    for (const auto& c : coordinates) {
+        table[c.name] = c.q;
+        table["d" + c.name] = c.dq;
+        table["dd" + c.name] = c.ddq;
+    }
+    for (const auto& p : parameters) table[p.name] = p.symbol;
+    for (const auto& u : inputs) table[u.name] = u.symbol;
+    return table;
+}
+
+GiNaC::exmap Model::parameter_values() const {
+    GiNaC::exmap values;
+    for (const auto& p : parameters) values[p.symbol] = GiNaC::numeric(p.value);
+    return values;
+}
+
+namespace {
+std::string exact(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+}  // namespace
+
+std::string Model::canonical_text() const {
+    std::ostringstream out;
+    out << "model " << name << "\n";
+    for (const auto& c : coordinates) out << "coordinate " << c.name << "\n";
+    for (const auto& p : parameters) out << "parameter " << p.name << " " << exact(p.value) << " " << p.unit << "\n";
+    for (const auto& u : inputs) out << "input " << u.name << " " << coordinates[u.coordinate].name << "\n";
+    for (const auto& b : bodies) {
+        out << "body " << b.name << "\n";
+        if (b.has_mass)
+            out << " mass " << b.mass << " position " << b.position[0] << ", " << b.position[1] << ", "
+                << b.position[2] << "\n";
+        if (b.rotation == Body::Rotation::scalar) out << " rotation " << b.axis_inertia << " " << b.rate << "\n";
+        if (b.rotation == Body::Rotation::tensor) {
+            out << " orientation";
+            for (const auto& r : b.orientation) out << " " << r.axis << "(" << r.angle << ")";
+            out << "\n inertia " << b.inertia << "\n";
+        }
+        if (b.potential != 0) out << " potential " << b.potential << "\n";
+    }
+    if (potential != 0) out << "potential " << potential << "\n";
+    if (has_gravity) out << "gravity " << gravity[0] << ", " << gravity[1] << ", " << gravity[2] << "\n";
+    return out.str();
+}
+
+std::string content_hash(const std::string& text) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char c : text) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+}  // namespace derive

@@ -1,0 +1,369 @@
+// TOML model file → Model: structure, names, expressions, then physical validity.
+#include "model_file.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "toml_access.hpp"
+
+namespace derive {
+namespace {
+
+const std::set<std::string>& reserved_names() {
+    // Functions and constants of the expression syntax, and words the generated C++ uses.
+    static const std::set<std::string> names = {
+        "sin", "cos", "tan", "sqrt", "exp", "log", "abs", "Pi", "I", "E",
+        "p", "q", "dq", "ddq", "u", "x", "dx", "M", "C", "G", "Q", "A", "B", "T", "t",
+        "alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch", "char", "class",
+        "const", "constexpr", "continue", "default", "delete", "do", "double", "else", "enum", "extern",
+        "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "namespace", "new",
+        "noexcept", "not", "nullptr", "operator", "or", "private", "protected", "public", "register",
+        "return", "short", "signed", "sizeof", "static", "struct", "switch", "template", "this", "throw",
+        "true", "try", "typedef", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+        "while", "xor", "std"};
+    return names;
+}
+
+bool is_identifier(const std::string& s) {
+    if (s.empty() || s.size() > 64) return false;
+    if (!(std::isalpha(static_cast<unsigned char>(s[0])))) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+/// Builds the model in stages so each stage's errors have the context they need.
+class ModelReader {
+public:
+    ModelReader(const toml::table& root, std::string file) : doc_(root, std::move(file)) {}
+
+    Model read() {
+        doc_.allow_only(doc_.root(), {"name", "description", "coordinates", "parameters", "inputs", "bodies",
+                                      "potential", "gravity"});
+        model_.file = doc_.file();
+        model_.name = doc_.required_string(doc_.root(), "name", "the model");
+        if (!is_identifier(model_.name) || reserved_names().count(model_.name))
+            throw InputError(doc_.pos_of(doc_.root(), "name"),
+                             "model name '" + model_.name + "' must be a C++ identifier (letters, digits, _)");
+        model_.description = doc_.optional_string(doc_.root(), "description");
+        declare_names();
+        table_ = model_.symbols();
+        read_bodies();
+        read_potentials();
+        validate_physics();
+        return std::move(model_);
+    }
+
+private:
+    void claim(const std::string& name, const SourcePos& pos, const std::string& what) {
+        if (!is_identifier(name))
+            throw InputError(pos, what + " name '" + name + "' must be an identifier (a letter, then letters, digits or _)");
+        if (reserved_names().count(name)) throw InputError(pos, what + " name '" + name + "' is reserved");
+        auto [it, fresh] = claimed_.emplace(name, pos);
+        if (!fresh) throw InputError(pos, "duplicate name '" + name + "' (first declared at " + it->second.str() + ")");
+    }
+
+    // Symbols are created here, in an order fixed by the model's meaning (coordinates as
+    // declared, then parameters and inputs by name), never by the file's layout: GiNaC
+    // orders terms by creation order, so this makes every printed result reproducible.
+    void declare_names() {
+        const toml::array& coords = doc_.required_array(doc_.root(), "coordinates", "the model");
+        if (coords.empty()) throw InputError(doc_.pos_of(coords), "the model needs at least one coordinate");
+        for (const toml::node& node : coords) {
+            const toml::table& c = doc_.as_table(node, "each coordinate");
+            doc_.allow_only(c, {"name", "unit", "description"});
+            std::string name = doc_.required_string(c, "name", "a coordinate");
+            SourcePos pos = doc_.pos_of(c, "name");
+            claim(name, pos, "coordinate");
+            claim("d" + name, pos, "velocity of coordinate");
+            claim("dd" + name, pos, "acceleration of coordinate");
+            model_.coordinates.push_back({name, doc_.optional_string(c, "unit", "rad"),
+                                          doc_.optional_string(c, "description"), GiNaC::symbol(), GiNaC::symbol(),
+                                          GiNaC::symbol()});
+            coordinate_pos_.push_back(pos);
+        }
+
+        if (const toml::table* params = doc_.optional_table(doc_.root(), "parameters", "the model")) {
+            for (const auto& [key, node] : *params) {
+                std::string name(key.str());
+                SourcePos pos = doc_.pos_of(node);
+                claim(name, pos, "parameter");
+                const toml::table& t = doc_.as_table(node, "parameter '" + name + "'");
+                doc_.allow_only(t, {"value", "unit", "description"});
+                Parameter p;
+                p.name = name;
+                p.pos = doc_.pos_of(t, "value");
+                p.value = doc_.required_number(t, "value", "parameter '" + name + "'");
+                p.unit = doc_.required_string(t, "unit", "parameter '" + name + "'");
+                p.description = doc_.optional_string(t, "description");
+                model_.parameters.push_back(p);
+            }
+        }
+        std::sort(model_.parameters.begin(), model_.parameters.end(),
+                  [](const Parameter& a, const Parameter& b) { return a.name < b.name; });
+
+        std::vector<std::pair<Input, SourcePos>> inputs;
+        if (const toml::array* arr = doc_.optional_array(doc_.root(), "inputs", "the model")) {
+            for (const toml::node& node : *arr) {
+                const toml::table& t = doc_.as_table(node, "each input");
+                doc_.allow_only(t, {"name", "coordinate", "unit", "description"});
+                Input u;
+                u.name = doc_.required_string(t, "name", "an input");
+                claim(u.name, doc_.pos_of(t, "name"), "input");
+                std::string on = doc_.required_string(t, "coordinate", "input '" + u.name + "'");
+                auto it = std::find_if(model_.coordinates.begin(), model_.coordinates.end(),
+                                       [&](const Coordinate& c) { return c.name == on; });
+                if (it == model_.coordinates.end())
+                    throw InputError(doc_.pos_of(t, "coordinate"), "input '" + u.name + "' acts on unknown coordinate '" + on + "'");
+                u.coordinate = static_cast<std::size_t>(it - model_.coordinates.begin());
+                u.unit = doc_.optional_string(t, "unit");
+                u.description = doc_.optional_string(t, "description");
+                model_.inputs.push_back(u);
+            }
+        }
+        std::sort(model_.inputs.begin(), model_.inputs.end(), [](const Input& a, const Input& b) { return a.name < b.name; });
+
+        for (auto& c : model_.coordinates) c.q = GiNaC::symbol(c.name, tex_name(c.name, 0));
+        for (auto& c : model_.coordinates) c.dq = GiNaC::symbol("d" + c.name, tex_name(c.name, 1));
+        for (auto& c : model_.coordinates) c.ddq = GiNaC::symbol("dd" + c.name, tex_name(c.name, 2));
+        for (auto& p : model_.parameters) p.symbol = GiNaC::symbol(p.name, tex_name(p.name, 0));
+        for (auto& u : model_.inputs) u.symbol = GiNaC::symbol(u.name, tex_name(u.name, 0));
+    }
+
+    GiNaC::ex expression(const toml::table& t, const std::string& key, const std::string& context) {
+        const toml::node* node = t.get(key);
+        if (!node) throw InputError(doc_.pos_of(t), context + " is missing '" + key + "'");
+        return expression(*node, context + " '" + key + "'");
+    }
+
+    GiNaC::ex expression(const toml::node& node, const std::string& context) {
+        SourcePos pos = doc_.pos_of(node);
+        if (node.is_integer() || node.is_floating_point()) return GiNaC::numeric(doc_.finite_number(node, context));
+        const auto* s = node.as_string();
+        if (!s) throw InputError(pos, context + " must be an expression in a string, not " + toml_access::type_name(node));
+        // The expression starts one column after the opening quote.
+        return parse_expression(s->get(), table_, pos.shifted(1));
+    }
+
+    std::array<GiNaC::ex, 3> vector3(const toml::table& t, const std::string& key, const std::string& context) {
+        const toml::array& a = doc_.required_array(t, key, context);
+        if (a.size() != 3) throw InputError(doc_.pos_of(a), context + " '" + key + "' must have 3 components, not " + std::to_string(a.size()));
+        return {expression(a[0], context + " " + key + "[0]"), expression(a[1], context + " " + key + "[1]"),
+                expression(a[2], context + " " + key + "[2]")};
+    }
+
+    void read_bodies() {
+        const toml::array& arr = doc_.required_array(doc_.root(), "bodies", "the model");
+        if (arr.empty()) throw InputError(doc_.pos_of(arr), "the model needs at least one body");
+        for (const toml::node& node : arr) {
+            const toml::table& t = doc_.as_table(node, "each body");
+            doc_.allow_only(t, {"name", "mass", "position", "rotation", "orientation", "inertia", "potential"});
+            Body b;
+            b.name = doc_.required_string(t, "name", "a body");
+            b.pos = doc_.pos_of(t, "name");
+            claim(b.name, b.pos, "body");
+            std::string ctx = "body '" + b.name + "'";
+            bool has_position = t.contains("position");
+            b.has_mass = t.contains("mass");
+            if (b.has_mass != has_position)
+                throw InputError(b.pos, ctx + " needs both 'mass' and 'position' (of its centre of mass), or neither");
+            if (b.has_mass) {
+                b.mass = expression(t, "mass", ctx);
+                b.position = vector3(t, "position", ctx);
+            }
+            if (t.contains("rotation") && (t.contains("orientation") || t.contains("inertia")))
+                throw InputError(doc_.pos_of(t, "rotation"),
+                                 ctx + " gives 'rotation' (scalar form) and 'orientation'/'inertia' (tensor form): choose one");
+            if (t.contains("rotation")) {
+                const toml::table& r = doc_.required_table(t, "rotation", ctx);
+                doc_.allow_only(r, {"inertia", "rate"});
+                b.rotation = Body::Rotation::scalar;
+                b.axis_inertia = expression(r, "inertia", ctx + " rotation");
+                b.rate = expression(r, "rate", ctx + " rotation");
+            } else if (t.contains("orientation") || t.contains("inertia")) {
+                read_tensor_rotation(t, b, ctx);
+            }
+            if (t.contains("potential")) b.potential = expression(t, "potential", ctx);
+            if (!b.has_mass && b.rotation == Body::Rotation::none)
+                throw InputError(b.pos, ctx + " has neither mass and position nor rotational inertia: it adds no kinetic energy");
+            model_.bodies.push_back(std::move(b));
+            body_tables_.push_back(&t);
+        }
+        // Sort with the tables they came from, so later messages still point at the right body.
+        std::vector<std::size_t> order(model_.bodies.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return model_.bodies[a].name < model_.bodies[b].name; });
+        std::vector<Body> bodies;
+        std::vector<const toml::table*> tables;
+        for (std::size_t i : order) {
+            bodies.push_back(model_.bodies[i]);
+            tables.push_back(body_tables_[i]);
+        }
+        model_.bodies = std::move(bodies);
+        body_tables_ = std::move(tables);
+    }
+
+    void read_tensor_rotation(const toml::table& t, Body& b, const std::string& ctx) {
+        if (!t.contains("orientation") || !t.contains("inertia"))
+            throw InputError(b.pos, ctx + " needs both 'orientation' and 'inertia' for the tensor form");
+        b.rotation = Body::Rotation::tensor;
+        const toml::array& o = doc_.required_array(t, "orientation", ctx);
+        for (const toml::node& n : o) {
+            const toml::table& r = doc_.as_table(n, ctx + " each orientation factor");
+            doc_.allow_only(r, {"axis", "angle"});
+            std::string axis = doc_.required_string(r, "axis", ctx + " orientation factor");
+            if (axis != "x" && axis != "y" && axis != "z")
+                throw InputError(doc_.pos_of(r, "axis"), ctx + " orientation axis must be \"x\", \"y\" or \"z\", not \"" + axis + "\"");
+            b.orientation.push_back({axis[0], expression(r, "angle", ctx + " orientation factor")});
+        }
+        const toml::array& rows = doc_.required_array(t, "inertia", ctx);
+        if (rows.size() != 3) throw InputError(doc_.pos_of(rows), ctx + " inertia must be a 3×3 array of arrays");
+        for (unsigned i = 0; i < 3; ++i) {
+            const toml::array* row = rows[i].as_array();
+            if (!row || row->size() != 3) throw InputError(doc_.pos_of(rows[i]), ctx + " inertia row " + std::to_string(i) + " must have 3 entries");
+            for (unsigned j = 0; j < 3; ++j)
+                b.inertia(i, j) = expression((*row)[j], ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+        }
+    }
+
+    void read_potentials() {
+        if (doc_.root().contains("potential")) model_.potential = expression(doc_.root(), "potential", "the model");
+        if (doc_.root().contains("gravity")) {
+            model_.has_gravity = true;
+            model_.gravity = vector3(doc_.root(), "gravity", "the model");
+        }
+    }
+
+    double value_of(const GiNaC::ex& e, const SourcePos& pos, const std::string& what) {
+        GiNaC::ex v = GiNaC::evalf(e.subs(model_.parameter_values()));
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+            throw InputError(pos, what + " must be a real constant of the parameters, got " + to_string(e));
+        double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        if (!std::isfinite(d)) throw InputError(pos, what + " is not finite at the parameters' values");
+        return d;
+    }
+
+    bool depends_on_state(const GiNaC::ex& e) const {
+        for (const auto& c : model_.coordinates)
+            if (e.has(c.q) || e.has(c.dq) || e.has(c.ddq)) return true;
+        for (const auto& u : model_.inputs)
+            if (e.has(u.symbol)) return true;
+        return false;
+    }
+
+    void validate_physics() {
+        for (const auto& p : model_.parameters) {
+            if ((p.unit == "kg" || p.unit == "m") && !(p.value > 0))
+                throw InputError(p.pos, "parameter '" + p.name + "' is a " + (p.unit == "kg" ? "mass" : "length") +
+                                            " and must be positive, got " + toml_access::format_double(p.value));
+        }
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            const toml::table& t = *body_tables_[i];
+            std::string ctx = "body '" + b.name + "'";
+            if (b.has_mass) {
+                SourcePos pos = doc_.pos_of(t, "mass");
+                if (depends_on_state(b.mass)) throw InputError(pos, ctx + " mass must not depend on the state");
+                double m = value_of(b.mass, pos, ctx + " mass");
+                if (!(m > 0)) throw InputError(pos, ctx + " mass must be positive, got " + toml_access::format_double(m));
+            }
+            if (b.rotation == Body::Rotation::scalar) {
+                SourcePos pos = doc_.pos_of(*t.get_as<toml::table>("rotation"), "inertia");
+                if (depends_on_state(b.axis_inertia)) throw InputError(pos, ctx + " moment of inertia must not depend on the state");
+                double I = value_of(b.axis_inertia, pos, ctx + " moment of inertia");
+                if (!(I >= 0)) throw InputError(pos, ctx + " moment of inertia must not be negative, got " + toml_access::format_double(I));
+            }
+            if (b.rotation == Body::Rotation::tensor) validate_inertia_tensor(b, doc_.pos_of(t, "inertia"), ctx);
+        }
+        // A coordinate that no expression mentions leaves a zero row in M.
+        for (std::size_t i = 0; i < model_.coordinates.size(); ++i) {
+            const Coordinate& c = model_.coordinates[i];
+            bool used = false;
+            auto uses = [&](const GiNaC::ex& e) { return e.has(c.q) || e.has(c.dq); };
+            for (const Body& b : model_.bodies) {
+                for (const auto& x : b.position) used = used || uses(x);
+                used = used || uses(b.rate) || uses(b.potential);
+                for (const auto& r : b.orientation) used = used || uses(r.angle);
+            }
+            if (!used) throw InputError(coordinate_pos_[i], "coordinate '" + c.name + "' appears in no position, rate or orientation: the model cannot move it");
+        }
+    }
+
+    void validate_inertia_tensor(const Body& b, const SourcePos& pos, const std::string& ctx) {
+        Eigen::Matrix3d J;
+        for (unsigned i = 0; i < 3; ++i)
+            for (unsigned j = 0; j < 3; ++j) {
+                if (depends_on_state(b.inertia(i, j))) throw InputError(pos, ctx + " inertia must not depend on the state");
+                J(i, j) = value_of(b.inertia(i, j), pos, ctx + " inertia entry");
+            }
+        if ((J - J.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + J.cwiseAbs().maxCoeff()))
+            throw InputError(pos, ctx + " inertia tensor must be symmetric");
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(J);
+        Eigen::Vector3d k = eig.eigenvalues();  // ascending
+        double scale = std::max(1e-300, k.cwiseAbs().maxCoeff());
+        if (k(0) < -1e-12 * scale)
+            throw InputError(pos, ctx + " inertia tensor is not positive semi-definite (principal moment " + toml_access::format_double(k(0)) + ")");
+        // Principal moments of a real body obey the triangle inequality: k0 + k1 >= k2.
+        if (k(0) + k(1) < k(2) * (1 - 1e-9))
+            throw InputError(pos, ctx + " inertia tensor breaks the triangle inequality (principal moments " +
+                                      toml_access::format_double(k(0)) + ", " + toml_access::format_double(k(1)) + ", " +
+                                      toml_access::format_double(k(2)) + "): no rigid body has it");
+    }
+
+    static std::string to_string(const GiNaC::ex& e) {
+        std::ostringstream s;
+        s << e;
+        return s.str();
+    }
+
+    static std::string tex_name(const std::string& name, int dots) {
+        static const std::set<std::string> greek = {"alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta",
+                                                    "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma",
+                                                    "tau", "upsilon", "phi", "chi", "psi", "omega"};
+        std::size_t digits = name.size();
+        while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+        std::string stem = name.substr(0, digits), sub = name.substr(digits);
+        std::string tex = greek.count(stem) ? "\\" + stem : stem;
+        if (dots == 1) tex = "\\dot{" + tex + "}";
+        if (dots == 2) tex = "\\ddot{" + tex + "}";
+        if (!sub.empty()) tex += "_{" + sub + "}";
+        return tex;
+    }
+
+    toml_access::Document doc_;
+    Model model_;
+    SymbolTable table_;
+    std::map<std::string, SourcePos> claimed_;
+    std::vector<SourcePos> coordinate_pos_;
+    std::vector<const toml::table*> body_tables_;
+};
+
+}  // namespace
+
+std::string read_input_file(const std::string& path, std::size_t max_bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError({path, 0, 0}, "cannot open file");
+    std::string text;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_bytes)
+            throw InputError({path, 0, 0}, "file is larger than " + std::to_string(max_bytes >> 20) + " MiB; a model file is a few kilobytes");
+    }
+    if (in.bad()) throw InputError({path, 0, 0}, "read error");
+    return text;
+}
+
+Model load_model_text(const std::string& text, const std::string& display_path) {
+    toml::table root = toml_access::parse(text, display_path, "model");
+    return ModelReader(root, display_path).read();
+}
+
+Model load_model_file(const std::string& path) {
+    return load_model_text(read_input_file(path, max_model_file_bytes), path);
+}
+
+}  // namespace derive

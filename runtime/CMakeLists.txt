@@ -1,0 +1,1 @@
+# runtime: integrates generated models (SUNDIALS + Eigen).
