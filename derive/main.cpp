@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
                  "derive"};
     app.set_version_flag("--version", std::string(DERIVE_VERSION));
     app.require_subcommand(1);
+    app.fallthrough();  // --verbose may follow the subcommand
     CommonOptions common;
     app.add_flag("-v,--verbose", common.verbose, "Print the time of each stage on stderr");
 

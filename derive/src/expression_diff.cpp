@@ -4,16 +4,14 @@
 #include <algorithm>
 #include <sstream>
 
+#include "stable_print.hpp"
+
 namespace derive {
 
 using GiNaC::ex;
 using GiNaC::matrix;
 
-std::string format_expression(const ex& e) {
-    std::ostringstream s;
-    s << e;
-    return s.str();
-}
+std::string format_expression(const ex& e) { return stable_print(e); }
 
 std::string format_matrix(const matrix& m) {
     if (m.rows() == 1 && m.cols() == 1) return format_expression(m(0, 0));

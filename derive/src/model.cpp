@@ -1,6 +1,8 @@
 // Symbol tables, parameter values and the canonical text of a validated model.
 #include "model.hpp"
 
+#include "expression_diff.hpp"
+
 #include <cstdio>
 #include <sstream>
 
@@ -41,18 +43,18 @@ std::string Model::canonical_text() const {
     for (const auto& b : bodies) {
         out << "body " << b.name << "\n";
         if (b.has_mass)
-            out << " mass " << b.mass << " position " << b.position[0] << ", " << b.position[1] << ", "
-                << b.position[2] << "\n";
-        if (b.rotation == Body::Rotation::scalar) out << " rotation " << b.axis_inertia << " " << b.rate << "\n";
+            out << " mass " << format_expression(b.mass) << " position " << format_expression(b.position[0]) << ", "
+                << format_expression(b.position[1]) << ", " << format_expression(b.position[2]) << "\n";
+        if (b.rotation == Body::Rotation::scalar) out << " rotation " << format_expression(b.axis_inertia) << " " << format_expression(b.rate) << "\n";
         if (b.rotation == Body::Rotation::tensor) {
             out << " orientation";
-            for (const auto& r : b.orientation) out << " " << r.axis << "(" << r.angle << ")";
-            out << "\n inertia " << b.inertia << "\n";
+            for (const auto& r : b.orientation) out << " " << r.axis << "(" << format_expression(r.angle) << ")";
+            out << "\n inertia " << format_matrix(b.inertia) << "\n";
         }
-        if (b.potential != 0) out << " potential " << b.potential << "\n";
+        if (b.potential != 0) out << " potential " << format_expression(b.potential) << "\n";
     }
-    if (potential != 0) out << "potential " << potential << "\n";
-    if (has_gravity) out << "gravity " << gravity[0] << ", " << gravity[1] << ", " << gravity[2] << "\n";
+    if (potential != 0) out << "potential " << format_expression(potential) << "\n";
+    if (has_gravity) out << "gravity " << format_expression(gravity[0]) << ", " << format_expression(gravity[1]) << ", " << format_expression(gravity[2]) << "\n";
     return out.str();
 }
 

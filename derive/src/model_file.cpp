@@ -17,8 +17,8 @@ namespace {
 const std::set<std::string>& reserved_names() {
     // Functions and constants of the expression syntax, and words the generated C++ uses.
     static const std::set<std::string> names = {
-        "sin", "cos", "tan", "sqrt", "exp", "log", "abs", "Pi", "I", "E",
-        "p", "q", "dq", "ddq", "u", "x", "dx", "M", "C", "G", "Q", "A", "B", "T", "t",
+        "sin", "cos", "tan", "sqrt", "exp", "log", "abs", "Pi",
+        "T",  // the generated code's scalar type
         "alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch", "char", "class",
         "const", "constexpr", "continue", "default", "delete", "do", "double", "else", "enum", "extern",
         "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "namespace", "new",
