@@ -8,7 +8,7 @@ add_library(derive_lib STATIC
   src/trig_canonical.cpp
   src/mechanics.cpp
   src/structural_checks.cpp
-  src/stable_print.cpp
+  src/printer.cpp
   src/expression_diff.cpp
   src/paper.cpp
   src/paper_diff.cpp

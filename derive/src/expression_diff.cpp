@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "stable_print.hpp"
+#include "printer.hpp"
 
 namespace derive {
 

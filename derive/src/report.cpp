@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "expression_diff.hpp"
+#include "printer.hpp"
 
 namespace derive {
 
@@ -12,11 +13,7 @@ using GiNaC::matrix;
 
 namespace {
 
-std::string latex_of(const ex& e) {
-    std::ostringstream s;
-    s << GiNaC::latex << e;
-    return s.str();
-}
+std::string latex_of(const ex& e) { return latex_print(e); }
 
 std::string latex_of(const matrix& m) {
     if (m.rows() == 1 && m.cols() == 1) return latex_of(m(0, 0));
@@ -131,9 +128,11 @@ std::string equations_report(const Model& model, const Mechanics& mech, const Pa
 
     w.heading("Equations of motion (Euler-Lagrange)");
     for (unsigned i = 0; i < model.nq(); ++i) {
-        const std::string& c = model.coordinates[i].name;
+        const Coordinate& coord = model.coordinates[i];
+        const std::string& c = coord.name;
         w.entry({"eom_" + c, "Equation of " + c, "d/dt dL/dd" + c + " - dL/d" + c,
-                 "\\frac{d}{dt}\\frac{\\partial L}{\\partial \\dot{" + c + "}} - \\frac{\\partial L}{\\partial " + c + "}",
+                 "\\frac{d}{dt}\\frac{\\partial L}{\\partial " + latex_print(coord.dq) + "} - \\frac{\\partial L}{\\partial " +
+                     latex_print(coord.q) + "}",
                  scalar(mech.euler_lagrange(i, 0)), scalar(mech.Q(i, 0))});
     }
 

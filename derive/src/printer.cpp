@@ -1,0 +1,220 @@
+// One recursive printer; the syntax decides literals, powers, functions and fractions.
+#include "printer.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+namespace derive {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+// Binding strength of printed text: 0 sum (or leading minus), 1 product, 2 power, 3 atom.
+struct Printed {
+    std::string text;
+    int level;
+};
+
+bool is_trig_text(const std::string& f) {
+    for (const char* p : {"sin(", "cos(", "tan(", "\\sin(", "\\cos(", "\\tan("})
+        if (f.rfind(p, 0) == 0) return true;
+    return false;
+}
+
+// Plain factors before sin/cos ones, as papers write them; case-insensitive within each.
+bool factor_before(const std::string& a, const std::string& b) {
+    if (is_trig_text(a) != is_trig_text(b)) return is_trig_text(b);
+    std::string la = a, lb = b;
+    for (auto& c : la) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (auto& c : lb) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return la != lb ? la < lb : a < b;
+}
+
+class Printer {
+public:
+    explicit Printer(const PrintStyle& style) : style_(style) {}
+
+    Printed print(const ex& e) {
+        if (GiNaC::is_a<GiNaC::add>(e)) return print_add(e);
+        if (GiNaC::is_a<GiNaC::mul>(e)) return print_mul(e);
+        if (GiNaC::is_a<GiNaC::numeric>(e)) return print_numeric(GiNaC::ex_to<numeric>(e));
+        if (GiNaC::is_a<GiNaC::power>(e)) return print_power(e.op(0), e.op(1));
+        if (GiNaC::is_a<GiNaC::symbol>(e)) return {symbol(GiNaC::ex_to<GiNaC::symbol>(e)), 3};
+        if (GiNaC::is_a<GiNaC::function>(e)) {
+            std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+            if (style_.syntax == Syntax::latex) name = "\\" + name;
+            std::string out = name + "(";
+            for (std::size_t i = 0; i < e.nops(); ++i) out += (i ? ", " : "") + print(e.op(i)).text;
+            return {out + ")", 3};
+        }
+        if (e.is_equal(GiNaC::Pi)) return {style_.syntax == Syntax::latex ? "\\pi" : style_.syntax == Syntax::cpp ? literal(3.141592653589793238) : "Pi", 3};
+        std::ostringstream s;
+        s << e;
+        return {s.str(), 3};
+    }
+
+private:
+    std::string symbol(const GiNaC::symbol& s) const {
+        if (style_.symbol_name) return style_.symbol_name(s);
+        if (style_.syntax == Syntax::latex) {
+            std::ostringstream o;
+            o << GiNaC::latex << ex(s);
+            return o.str();
+        }
+        return s.get_name();
+    }
+
+    std::string literal(double v) const { return style_.scalar + "(" + double_literal(v) + ")"; }
+
+    static std::string wrap(const Printed& p, int need) { return p.level < need ? "(" + p.text + ")" : p.text; }
+
+    // The order key is always the GiNaC-syntax text, so all three syntaxes order alike.
+    std::string key(const ex& e) {
+        if (style_.syntax == Syntax::ginac) return print(e).text;
+        PrintStyle plain;
+        return Printer(plain).print(e).text;
+    }
+
+    Printed print_numeric(const numeric& n) {
+        bool negative = n.is_negative();
+        numeric a = negative ? numeric(-n) : n;
+        std::string t;
+        if (style_.syntax == Syntax::cpp) {
+            t = literal(a.to_double());
+        } else if (style_.syntax == Syntax::latex && !a.is_integer() && a.is_rational()) {
+            t = "\\frac{" + text_of(a.numer()) + "}{" + text_of(a.denom()) + "}";
+        } else {
+            t = text_of(a);
+        }
+        bool atom = style_.syntax == Syntax::cpp || (a.is_integer() || style_.syntax == Syntax::latex);
+        if (negative) return {"-" + t, 0};
+        return {t, atom ? 3 : 1};
+    }
+
+    static std::string text_of(const numeric& n) {
+        std::ostringstream s;
+        s << ex(n);
+        return s.str();
+    }
+
+    Printed print_add(const ex& e) {
+        std::vector<std::pair<std::string, std::string>> terms;  // (key, text)
+        for (std::size_t i = 0; i < e.nops(); ++i) terms.emplace_back(key(e.op(i)), print(e.op(i)).text);
+        // Positive terms first; within each sign, by key.
+        std::sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
+            bool na = a.second[0] == '-', nb = b.second[0] == '-';
+            return na != nb ? nb : a.first < b.first;
+        });
+        std::string out = terms[0].second;
+        for (std::size_t i = 1; i < terms.size(); ++i) {
+            const std::string& t = terms[i].second;
+            out += t[0] == '-' ? " - " + t.substr(1) : " + " + t;
+        }
+        return {out, 0};
+    }
+
+    Printed print_mul(const ex& e) {
+        numeric coeff = 1;
+        std::vector<std::pair<std::string, std::string>> numer, denom;  // (key, text)
+        for (std::size_t i = 0; i < e.nops(); ++i) {
+            ex f = e.op(i);
+            if (GiNaC::is_a<GiNaC::numeric>(f)) {
+                coeff *= GiNaC::ex_to<numeric>(f);
+            } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                       GiNaC::ex_to<numeric>(f.op(1)).is_negative()) {
+                ex inverse = GiNaC::pow(f.op(0), -f.op(1));
+                denom.emplace_back(key(inverse), wrap(print(inverse), style_.syntax == Syntax::latex ? 0 : 2));
+            } else {
+                numer.emplace_back(key(f), wrap(print(f), 1));
+            }
+        }
+        auto by_key = [](const auto& a, const auto& b) { return factor_before(a.first, b.first); };
+        std::sort(numer.begin(), numer.end(), by_key);
+        std::sort(denom.begin(), denom.end(), by_key);
+        bool negative = coeff.is_negative();
+        if (negative) coeff = -coeff;
+
+        std::string times = style_.syntax == Syntax::latex ? " " : "*";
+        std::string num_text, den_text;
+        bool exact = style_.syntax != Syntax::cpp;
+        // C++: one literal factor (1/2 → T(0.5)), no division by constants.
+        if (!exact && coeff != 1) num_text = literal(coeff.to_double());
+        if (exact && (coeff.numer() != 1 || (numer.empty() && style_.syntax != Syntax::latex))) num_text = text_of(coeff.numer());
+        for (const auto& f : numer) num_text += (num_text.empty() ? "" : times) + f.second;
+        if (exact && coeff.denom() != 1) den_text = text_of(coeff.denom());
+        for (const auto& f : denom) den_text += (den_text.empty() ? "" : times) + f.second;
+        if (num_text.empty()) num_text = style_.syntax == Syntax::cpp ? literal(1) : "1";
+
+        std::string out;
+        if (den_text.empty()) {
+            out = num_text;
+        } else if (style_.syntax == Syntax::latex) {
+            out = "\\frac{" + num_text + "}{" + den_text + "}";
+        } else {
+            out = num_text;
+            std::size_t parts = denom.size() + (exact && coeff.denom() != 1 ? 1 : 0);
+            out += "/" + (parts > 1 ? "(" + den_text + ")" : den_text);
+        }
+        return {(negative ? "-" : "") + out, negative ? 0 : 1};
+    }
+
+    Printed print_power(const ex& base, const ex& exponent) {
+        if (exponent.is_equal(GiNaC::numeric(1, 2)))
+            return {(style_.syntax == Syntax::latex ? "\\sqrt{" + print(base).text + "}" : "sqrt(" + print(base).text + ")"), 3};
+        bool integer = GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_integer();
+        if (integer && GiNaC::ex_to<numeric>(exponent).is_negative()) {
+            Printed inv = print_power(base, -exponent);
+            if (style_.syntax == Syntax::latex) return {"\\frac{1}{" + inv.text + "}", 3};
+            return {(style_.syntax == Syntax::cpp ? literal(1) : "1") + "/" + wrap(inv, 2), 1};
+        }
+        if (style_.syntax == Syntax::cpp) {
+            if (integer) {
+                // Integer powers as multiplications: no pow() call for x^2, x^3.
+                long n = GiNaC::ex_to<numeric>(exponent).to_long();
+                std::string b = wrap(print(base), 3), out = b;
+                for (long i = 1; i < n; ++i) out += "*" + b;
+                return {out, n > 1 ? 1 : 3};
+            }
+            return {"pow(" + print(base).text + ", " + print(exponent).text + ")", 3};
+        }
+        if (style_.syntax == Syntax::latex) {
+            Printed b = print(base);
+            // sin(x)^2 reads as \sin(x)^{2}: a function call binds as an atom.
+            return {(b.level < 3 ? "\\left(" + b.text + "\\right)" : b.text) + "^{" + print(exponent).text + "}", 2};
+        }
+        return {wrap(print(base), 3) + "^" + wrap(print(exponent), 3), 2};
+    }
+
+    const PrintStyle& style_;
+};
+
+}  // namespace
+
+std::string double_literal(double v) {
+    char buf[40];
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+    }
+    std::string s = buf;
+    // Always a floating literal, so that T(2.0) never reads as an integer conversion.
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+    return s;
+}
+
+std::string print_expression(const GiNaC::ex& e, const PrintStyle& style) { return Printer(style).print(e).text; }
+
+std::string stable_print(const GiNaC::ex& e) { return print_expression(e, PrintStyle{}); }
+
+std::string latex_print(const GiNaC::ex& e) {
+    PrintStyle style;
+    style.syntax = Syntax::latex;
+    return print_expression(e, style);
+}
+
+}  // namespace derive

@@ -1,0 +1,35 @@
+// Printing expressions in a reproducible order, as GiNaC text, LaTeX or C++.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <functional>
+#include <string>
+
+namespace derive {
+
+/// GiNaC orders the operands of sums and products by hash values seeded from addresses that
+/// change with every process (ASLR), so its own printing is not reproducible. These printers
+/// sort operands by their GiNaC-syntax text instead (numeric factors first, sin/cos last):
+/// the same expression prints the same in every process.
+enum class Syntax { ginac, latex, cpp };
+
+struct PrintStyle {
+    Syntax syntax = Syntax::ginac;
+    /// Name of a symbol in the output; by default its GiNaC name (LaTeX: its TeX name).
+    std::function<std::string(const GiNaC::symbol&)> symbol_name;
+    /// C++ only: the scalar type that wraps every literal, e.g. T(0.5).
+    std::string scalar = "T";
+};
+
+std::string print_expression(const GiNaC::ex& e, const PrintStyle& style);
+
+/// GiNaC syntax; the text parses back to the same expression.
+std::string stable_print(const GiNaC::ex& e);
+/// LaTeX with the symbols' TeX names.
+std::string latex_print(const GiNaC::ex& e);
+
+/// Shortest decimal text that reads back as exactly the double nearest to `v`.
+std::string double_literal(double v);
+
+}  // namespace derive
