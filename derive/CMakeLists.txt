@@ -13,6 +13,10 @@ add_library(derive_lib STATIC
   src/paper.cpp
   src/paper_diff.cpp
   src/report.cpp
+  src/cse.cpp
+  src/op_count.cpp
+  src/linear_solve.cpp
+  src/codegen.cpp
   src/atomic_write.cpp
   src/commands.cpp
 )

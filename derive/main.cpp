@@ -37,6 +37,15 @@ int main(int argc, char** argv) {
     check_cmd->add_flag("--json", check.json, "Print the result as JSON");
     check_cmd->footer("Exit status: 0 when nothing differs, 1 when something differs, 2 on error.");
 
+    GenerateCommandOptions gen;
+    CLI::App* generate = app.add_subcommand("generate", "Write optimized, dependency-free C++ for M, C, G, dynamics, energies, Jacobians");
+    generate->add_option("MODEL", gen.model, "Model file (TOML)")->required();
+    generate->add_option("-o,--output", gen.output_dir, "Folder for <model name>.hpp")->required();
+    generate->add_flag("--stats", gen.stats, "Print operation counts per function, before and after optimization");
+    generate->add_flag("--no-cse", gen.no_cse, "Emit every output in full, without common-subexpression elimination");
+    generate->add_option("--solve", gen.solve, "How forward dynamics solves M ddq = b: auto (closed form for nq <= 3), closed, ldlt")
+        ->check(CLI::IsMember({"auto", "closed", "ldlt"}));
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -49,6 +58,7 @@ int main(int argc, char** argv) {
     try {
         if (*equations) return run_equations(common, eq);
         if (*check_cmd) return run_check(common, check);
+        if (*generate) return run_generate(common, gen);
     } catch (const InputError& e) {
         std::cerr << e.what() << "\n";
     } catch (const OutputError& e) {

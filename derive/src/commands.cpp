@@ -2,10 +2,12 @@
 #include "commands.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 
 #include "atomic_write.hpp"
+#include "codegen.hpp"
 #include "mechanics.hpp"
 #include "model_file.hpp"
 #include "paper.hpp"
@@ -98,6 +100,42 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     }
     timer.stage("print");
     return diff.any_differs() || !structure_ok ? exit_differs : exit_ok;
+}
+
+}  // namespace derive
+
+namespace derive {
+
+int run_generate(const CommonOptions& common, const GenerateCommandOptions& options) {
+    StageTimer timer(common.verbose);
+    Model model = load_model_file(options.model);
+    timer.stage("load model");
+    Mechanics mech = derive_mechanics(model);
+    timer.stage("derive");
+    // A singular or indefinite M has no forward dynamics: refuse before emitting code for it.
+    std::string where;
+    if (!mass_matrix_positive_definite(model, mech.M, where))
+        throw InputError({options.model, 0, 0}, "the mass matrix is singular or indefinite: " + where);
+    timer.stage("check M");
+    GenerateOptions g;
+    g.cse = !options.no_cse;
+    g.solve = options.solve == "closed" ? SolveMethod::closed_form
+              : options.solve == "ldlt" ? SolveMethod::ldlt
+                                        : default_solve_method(model.nq());
+    g.source_name = std::filesystem::path(options.model).filename().string();
+    GeneratedHeader header = generate_header(model, mech, g);
+    timer.stage("emit");
+    std::error_code ec;
+    std::filesystem::create_directories(options.output_dir, ec);
+    if (ec) throw OutputError(options.output_dir + ": cannot create folder: " + ec.message());
+    write_files_atomically({{(std::filesystem::path(options.output_dir) / header.file_name).string(), header.text}});
+    timer.stage("write");
+    if (options.stats) {
+        std::printf("%-18s %-62s %s\n", "function", "before optimization", "after");
+        for (const auto& s : header.stats)
+            std::printf("%-18s %-62s %s\n", s.function.c_str(), s.before.str().c_str(), s.after.str().c_str());
+    }
+    return exit_ok;
 }
 
 }  // namespace derive

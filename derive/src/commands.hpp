@@ -23,4 +23,12 @@ struct CheckOptions {
 };
 int run_check(const CommonOptions& common, const CheckOptions& options);
 
+struct GenerateCommandOptions {
+    std::string model, output_dir;
+    bool stats = false, no_cse = false;
+    std::string solve = "auto";  // auto, closed, ldlt
+};
+/// Writes <output_dir>/<model name>.hpp (atomically); --stats prints operation counts.
+int run_generate(const CommonOptions& common, const GenerateCommandOptions& options);
+
 }  // namespace derive

@@ -1,0 +1,422 @@
+// Assembles the generated header from CSE'd statement blocks, one function at a time.
+#include "codegen.hpp"
+
+#include <set>
+#include <sstream>
+
+#include "cse.hpp"
+#include "model.hpp"
+#include "printer.hpp"
+
+#ifndef DERIVE_VERSION
+#define DERIVE_VERSION "0.0.0"
+#endif
+
+namespace derive {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+using GiNaC::symbol;
+
+/// An output of a block: "M[3] = ..." or a local "const T m_0_1 = ...".
+struct Target {
+    std::string lvalue;
+    ex value;
+};
+
+/// Model symbols renamed to what the generated code reads: q[i], dq[i], p.name, u[k].
+class CodeNames {
+public:
+    CodeNames(const Model& model, bool state_vector) {
+        const std::size_t n = model.nq();
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto& c = model.coordinates[i];
+            std::string k = std::to_string(i);
+            map_[c.q] = symbol(state_vector ? "x[" + k + "]" : "q[" + k + "]");
+            map_[c.dq] = symbol(state_vector ? "x[" + std::to_string(n + i) + "]" : "dq[" + k + "]");
+            map_[c.ddq] = symbol("ddq[" + k + "]");
+        }
+        for (const auto& p : model.parameters) map_[p.symbol] = symbol("p." + p.name);
+        for (std::size_t k = 0; k < model.inputs.size(); ++k) map_[model.inputs[k].symbol] = symbol("u[" + std::to_string(k) + "]");
+    }
+    ex operator()(const ex& e) const { return e.subs(map_); }
+
+private:
+    GiNaC::exmap map_;
+};
+
+std::string cpp(const ex& e) {
+    PrintStyle style;
+    style.syntax = Syntax::cpp;
+    return print_expression(e, style);
+}
+
+/// A function body under construction, with the operation counts of what it emits.
+class Body {
+public:
+    explicit Body(bool cse) : cse_(cse) {}
+
+    /// Emits `early` targets, then the `middle` statements (which define symbols), then the
+    /// `late` targets. With CSE all targets share temporaries; those that need a symbol
+    /// defined in `middle` are emitted after it.
+    void block(const std::vector<Target>& early, const std::vector<Statement>& middle = {}, const std::vector<Target>& late = {}) {
+        std::vector<ex> values;
+        for (const auto& t : early) values.push_back(t.value);
+        for (const auto& t : late) values.push_back(t.value);
+        for (const ex& v : values) before_ += count_operations(v);
+        std::set<ex, GiNaC::ex_is_less> defined_late;
+        for (const auto& s : middle) defined_late.insert(s.first);
+        auto statements = [&](const std::vector<Statement>& ss) {
+            for (const auto& s : ss) {
+                OpCount c = count_operations(s.second);
+                before_ += c;
+                after_ += c;
+                line("const T " + s.first.get_name() + " = " + cpp(s.second) + ";");
+            }
+        };
+        if (!cse_) {
+            for (const auto& t : early) assign(t.lvalue, t.value);
+            statements(middle);
+            for (const auto& t : late) assign(t.lvalue, t.value);
+            return;
+        }
+        CseResult r = eliminate_common_subexpressions(values, "t" + std::to_string(blocks_++) + "_");
+        auto is_late = [&](const ex& v) {
+            for (const ex& s : defined_late)
+                if (v.has(s)) return true;
+            return false;
+        };
+        std::vector<Assignment> late_temps;
+        for (const auto& a : r.temporaries) {
+            if (is_late(a.value)) {
+                late_temps.push_back(a);
+                defined_late.insert(a.name);
+                continue;
+            }
+            after_ += count_operations(a.value);
+            line("const T " + a.name.get_name() + " = " + cpp(a.value) + ";");
+        }
+        for (std::size_t i = 0; i < early.size(); ++i) assign_counted(early[i].lvalue, r.outputs[i]);
+        statements(middle);
+        for (const auto& a : late_temps) {
+            after_ += count_operations(a.value);
+            line("const T " + a.name.get_name() + " = " + cpp(a.value) + ";");
+        }
+        for (std::size_t i = 0; i < late.size(); ++i) assign_counted(late[i].lvalue, r.outputs[early.size() + i]);
+    }
+
+    /// Straight-line statements that need no CSE (solves over already computed locals).
+    void plain(const std::vector<Statement>& statements) {
+        for (const auto& s : statements) {
+            OpCount c = count_operations(s.second);
+            before_ += c;
+            after_ += c;
+            line("const T " + s.first.get_name() + " = " + cpp(s.second) + ";");
+        }
+    }
+
+    void line(const std::string& text) { lines_.push_back(text); }
+    const OpCount& before() const { return before_; }
+    const OpCount& after() const { return after_; }
+
+    std::string text() const {
+        std::string out;
+        for (const auto& l : lines_) out += "    " + l + "\n";
+        return out;
+    }
+
+private:
+    void assign(const std::string& lvalue, const ex& value) {
+        after_ += count_operations(value);
+        line(lvalue + " = " + cpp(value) + ";");
+    }
+    void assign_counted(const std::string& lvalue, const ex& value) { assign(lvalue, value); }
+
+    bool cse_;
+    int blocks_ = 0;
+    std::vector<std::string> lines_;
+    OpCount before_, after_;
+};
+
+/// Collects the functions of the header and their statistics.
+class HeaderWriter {
+public:
+    HeaderWriter(const Model& model, const Mechanics& mech, const GenerateOptions& options)
+        : model_(model), mech_(mech), options_(options), n_(static_cast<unsigned>(model.nq())) {}
+
+    GeneratedHeader write() {
+        GeneratedHeader h;
+        h.file_name = model_.name + ".hpp";
+        std::ostringstream out;
+        preamble(out);
+        mass_matrix(out);
+        coriolis_matrix(out);
+        gravity(out);
+        forward_dynamics(out);
+        inverse_dynamics(out);
+        energies(out);
+        rhs(out);
+        rhs_jacobian(out);
+        out << "}  // namespace " << model_.name << "\n";
+        h.text = out.str();
+        h.stats = stats_;
+        return h;
+    }
+
+private:
+    // The b of M ddq = b: Q − (C q̇ + G).
+    std::vector<Target> mass_and_bias_targets(const CodeNames& names) {
+        std::vector<Target> t;
+        for (unsigned i = 0; i < n_; ++i)
+            for (unsigned j = i; j < n_; ++j)
+                t.push_back({"const T m_" + std::to_string(i) + "_" + std::to_string(j), names(mech_.M(i, j))});
+        for (unsigned i = 0; i < n_; ++i) t.push_back({"const T b_" + std::to_string(i), names(mech_.Q(i, 0) - mech_.h(i, 0))});
+        return t;
+    }
+
+    std::vector<ex> b_symbols() const {
+        std::vector<ex> b;
+        for (unsigned i = 0; i < n_; ++i) b.push_back(symbol("b_" + std::to_string(i)));
+        return b;
+    }
+
+    // The recipe's m_i_j symbols are matched by name with the locals emitted above.
+    void finish(std::ostringstream& out, const std::string& signature, const std::string& doc, Body& body,
+                const std::vector<std::string>& params) {
+        std::string text = body.text();
+        out << doc << "template <class T>\ninline " << signature << " noexcept {\n";
+        for (const char* f : {"sin", "cos", "tan", "sqrt", "pow", "exp", "log", "abs"})
+            if (text.find(std::string(f) + "(") != std::string::npos) out << "    using std::" << f << ";\n";
+        for (const auto& p : params) {
+            bool used = p == "p" ? text.find("p.") != std::string::npos : text.find(p + "[") != std::string::npos;
+            if (!used) out << "    static_cast<void>(" << p << ");\n";
+        }
+        out << text << "}\n\n";
+        std::string name = signature.substr(signature.find(' ') + 1);
+        stats_.push_back({name.substr(0, name.find('(')), body.before(), body.after()});
+    }
+
+    void preamble(std::ostringstream& out) {
+        out << "// Generated by derive " << DERIVE_VERSION << " from " << options_.source_name << ". DO NOT EDIT.\n";
+        out << "// Model " << model_.name << ", content hash " << content_hash(model_.canonical_text()) << ".\n";
+        if (!model_.description.empty()) out << "// " << model_.description << "\n";
+        out << "//\n// Array layouts; every matrix is column-major (entry (i, j) at [i + j*rows]), so\n"
+               "// Eigen::Map<Eigen::Matrix<T, rows, cols>> reads it as is.\n";
+        out << "//   q, dq, ddq [nq]:";
+        for (unsigned i = 0; i < n_; ++i) out << " " << i << " " << model_.coordinates[i].name << (i + 1 < n_ ? "," : "");
+        out << "\n//   u [nu]:";
+        if (model_.inputs.empty()) out << " (none)";
+        for (std::size_t k = 0; k < model_.inputs.size(); ++k)
+            out << " " << k << " " << model_.inputs[k].name << " (on " << model_.coordinates[model_.inputs[k].coordinate].name << ")"
+                << (k + 1 < model_.inputs.size() ? "," : "");
+        out << "\n//   x [nx = 2 nq] = [q; dq], dx = [dq; ddq]\n//   parameters (members of Params):";
+        for (const auto& p : model_.parameters) out << " " << p.name;
+        out << "\n//   Units: SI, as the model file gives them.\n";
+        out << "#pragma once\n\n#include <cmath>\n\nnamespace " << model_.name << " {\n\n";
+        out << "constexpr int nq = " << n_ << ";\nconstexpr int nu = " << model_.nu() << ";\nconstexpr int nx = 2 * nq;\n"
+            << "constexpr int np = " << model_.parameters.size() << ";\n\n";
+        auto names = [&](const char* what, const std::vector<std::string>& list) {
+            out << "/// Names of the " << what << ", in array order, followed by nullptr.\n";
+            out << "constexpr const char* " << what << "_names[] = {";
+            for (const auto& s : list) out << "\"" << s << "\", ";
+            out << "nullptr};\n";
+        };
+        std::vector<std::string> coords, inputs, params;
+        for (const auto& c : model_.coordinates) coords.push_back(c.name);
+        for (const auto& u : model_.inputs) inputs.push_back(u.name);
+        for (const auto& p : model_.parameters) params.push_back(p.name);
+        names("coordinate", coords);
+        names("input", inputs);
+        names("parameter", params);
+        out << "\n/// The model's parameters; the defaults are the model file's values.\ntemplate <class T>\nstruct Params {\n";
+        for (const auto& p : model_.parameters) {
+            out << "    T " << p.name << " = T(" << double_literal(p.value) << ");  ///< [" << p.unit << "]";
+            if (!p.description.empty()) out << " " << p.description;
+            out << "\n";
+        }
+        out << "};\n\n/// Parameter number i (in parameter_names order), or nullptr.\ntemplate <class T>\n"
+               "inline T* parameter(Params<T>& p, int i) noexcept {\n    switch (i) {\n";
+        for (std::size_t i = 0; i < model_.parameters.size(); ++i)
+            out << "        case " << i << ": return &p." << model_.parameters[i].name << ";\n";
+        out << "        default: return nullptr;\n    }\n}\n\n";
+    }
+
+    void mass_matrix(std::ostringstream& out) {
+        CodeNames names(model_, false);
+        Body body(options_.cse);
+        std::vector<Target> t;
+        for (unsigned j = 0; j < n_; ++j)
+            for (unsigned i = 0; i < n_; ++i) t.push_back({"M[" + std::to_string(i + j * n_) + "]", names(mech_.M(i, j))});
+        body.block(t);
+        finish(out, "void mass_matrix(const Params<T>& p, const T* q, T* M)",
+               "/// Mass matrix M(q) [nq × nq], symmetric positive definite (eq. 35).\n", body, {"p", "q"});
+    }
+
+    void coriolis_matrix(std::ostringstream& out) {
+        CodeNames names(model_, false);
+        Body body(options_.cse);
+        std::vector<Target> t;
+        for (unsigned j = 0; j < n_; ++j)
+            for (unsigned i = 0; i < n_; ++i) t.push_back({"C[" + std::to_string(i + j * n_) + "]", names(mech_.C(i, j))});
+        body.block(t);
+        finish(out, "void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C)",
+               "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n", body,
+               {"p", "q", "dq"});
+    }
+
+    void gravity(std::ostringstream& out) {
+        CodeNames names(model_, false);
+        Body body(options_.cse);
+        std::vector<Target> t;
+        for (unsigned i = 0; i < n_; ++i) t.push_back({"G[" + std::to_string(i) + "]", names(mech_.G(i, 0))});
+        body.block(t);
+        finish(out, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n", body, {"p", "q"});
+    }
+
+    void forward_dynamics(std::ostringstream& out) {
+        CodeNames names(model_, false);
+        Body body(options_.cse);
+        LinearSolveRecipe solve(n_, options_.solve);
+        std::vector<Statement> middle = solve.factor();
+        auto x = solve.solve(b_symbols(), "x");
+        middle.insert(middle.end(), x.begin(), x.end());
+        body.block(mass_and_bias_targets(names), middle);
+        for (unsigned i = 0; i < n_; ++i) body.line("ddq[" + std::to_string(i) + "] = x_" + std::to_string(i) + ";");
+        finish(out, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
+               "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q).\n", body, {"p", "q", "dq", "u"});
+    }
+
+    void inverse_dynamics(std::ostringstream& out) {
+        CodeNames names(model_, false);
+        Body body(options_.cse);
+        std::vector<Target> t;
+        for (unsigned i = 0; i < n_; ++i) {
+            ex Qi = mech_.h(i, 0);
+            for (unsigned j = 0; j < n_; ++j) Qi += mech_.M(i, j) * model_.coordinates[j].ddq;
+            t.push_back({"Q[" + std::to_string(i) + "]", names(Qi)});
+        }
+        body.block(t);
+        finish(out, "void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q)",
+               "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq.\n", body,
+               {"p", "q", "dq", "ddq"});
+    }
+
+    void energies(std::ostringstream& out) {
+        CodeNames names(model_, false);
+        for (int which = 0; which < 2; ++which) {
+            Body body(options_.cse);
+            body.block({{"const T energy", names(which == 0 ? mech_.K : mech_.U)}});
+            body.line("return energy;");
+            if (which == 0)
+                finish(out, "T kinetic_energy(const Params<T>& p, const T* q, const T* dq)", "/// Kinetic energy K(q, dq) [J].\n", body,
+                       {"p", "q", "dq"});
+            else
+                finish(out, "T potential_energy(const Params<T>& p, const T* q)", "/// Potential energy U(q) [J].\n", body, {"p", "q"});
+        }
+    }
+
+    void rhs(std::ostringstream& out) {
+        out << "/// State derivative dx = f(x, u) [nx] for x = [q; dq].\n"
+               "template <class T>\ninline void rhs(const Params<T>& p, const T* x, const T* u, T* dx) noexcept {\n"
+               "    for (int i = 0; i < nq; ++i) dx[i] = x[nq + i];\n"
+               "    forward_dynamics(p, x, x + nq, u, dx + nq);\n}\n\n";
+        for (const auto& s : stats_)
+            if (s.function == "forward_dynamics") {
+                stats_.push_back({"rhs", s.before, s.after});
+                break;
+            }
+    }
+
+    // ∂ddq/∂q_k = M⁻¹ (∂b/∂q_k − (∂M/∂q_k) ddq), ∂ddq/∂dq_k = M⁻¹ ∂b/∂dq_k, ∂ddq/∂u_j = M⁻¹ ∂b/∂u_j,
+    // with b = Q − h: one factorization of M, 2 nq + nu solves.
+    void rhs_jacobian(std::ostringstream& out) {
+        CodeNames names(model_, true);
+        Body body(options_.cse);
+        LinearSolveRecipe solve(n_, options_.solve);
+        std::vector<Statement> middle = solve.factor();
+        auto x = solve.solve(b_symbols(), "x");
+        middle.insert(middle.end(), x.begin(), x.end());
+
+        std::vector<ex> ddq;  // the solution locals x_i, as the late targets refer to them
+        for (unsigned i = 0; i < n_; ++i) ddq.push_back(symbol("x_" + std::to_string(i)));
+        for (const auto& s : x)
+            for (unsigned i = 0; i < n_; ++i)
+                if (s.first.get_name() == "x_" + std::to_string(i)) ddq[i] = s.first;
+
+        matrix b(n_, 1);
+        for (unsigned i = 0; i < n_; ++i) b(i, 0) = mech_.Q(i, 0) - mech_.h(i, 0);
+        struct Column {
+            std::string tag;
+            unsigned a_column;
+            bool in_B;
+            std::vector<ex> rhs;
+        };
+        std::vector<Column> columns;
+        for (unsigned k = 0; k < n_; ++k) {
+            const auto& c = model_.coordinates[k];
+            Column dq_col{"s" + std::to_string(k), n_ + k, false, {}}, q_col{"r" + std::to_string(k), k, false, {}};
+            for (unsigned i = 0; i < n_; ++i) {
+                ex r = b(i, 0).diff(c.q);
+                for (unsigned j = 0; j < n_; ++j) r -= mech_.M(i, j).diff(c.q) * model_.coordinates[j].ddq;
+                q_col.rhs.push_back(r);
+                dq_col.rhs.push_back(b(i, 0).diff(c.dq));
+            }
+            columns.push_back(q_col);
+            columns.push_back(dq_col);
+        }
+        for (unsigned j = 0; j < model_.nu(); ++j) {
+            Column w{"w" + std::to_string(j), j, true, {}};
+            for (unsigned i = 0; i < n_; ++i) w.rhs.push_back(b(i, 0).diff(model_.inputs[j].symbol));
+            columns.push_back(w);
+        }
+        // The late targets: every nonzero right-hand side entry, with ddq replaced by x_i.
+        GiNaC::exmap to_solution;
+        for (unsigned i = 0; i < n_; ++i) to_solution[model_.coordinates[i].ddq] = ddq[i];
+        std::vector<Target> late;
+        for (auto& col : columns)
+            for (unsigned i = 0; i < n_; ++i) {
+                col.rhs[i] = GiNaC::expand(col.rhs[i]);
+                if (!col.rhs[i].is_zero())
+                    late.push_back({"const T " + col.tag + "_" + std::to_string(i), names(col.rhs[i]).subs(to_solution)});
+            }
+        body.block(mass_and_bias_targets(names), middle, late);
+
+        const unsigned nx = 2 * n_;
+        body.line("for (int i = 0; i < nx * nx; ++i) A[i] = T(0);");
+        body.line("for (int i = 0; i < nx * nu; ++i) B[i] = T(0);");
+        for (unsigned i = 0; i < n_; ++i) body.line("A[" + std::to_string(i + (n_ + i) * nx) + "] = T(1);");
+        for (const auto& col : columns) {
+            bool any = false;
+            std::vector<ex> rhs;
+            for (unsigned i = 0; i < n_; ++i) {
+                any = any || !col.rhs[i].is_zero();
+                rhs.push_back(col.rhs[i].is_zero() ? ex(0) : ex(symbol(col.tag + "_" + std::to_string(i))));
+            }
+            if (!any) continue;
+            body.plain(solve.solve(rhs, "y" + col.tag));
+            for (unsigned i = 0; i < n_; ++i) {
+                unsigned index = col.in_B ? (n_ + i) + col.a_column * nx : (n_ + i) + col.a_column * nx;
+                body.line(std::string(col.in_B ? "B[" : "A[") + std::to_string(index) + "] = y" + col.tag + "_" + std::to_string(i) + ";");
+            }
+        }
+        finish(out, "void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)",
+               "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major.\n", body, {"p", "x", "u"});
+    }
+
+    const Model& model_;
+    const Mechanics& mech_;
+    const GenerateOptions& options_;
+    unsigned n_;
+    std::vector<FunctionStats> stats_;
+};
+
+}  // namespace
+
+SolveMethod default_solve_method(std::size_t nq) { return nq <= 3 ? SolveMethod::closed_form : SolveMethod::ldlt; }
+
+GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const GenerateOptions& options) {
+    return HeaderWriter(model, mech, options).write();
+}
+
+}  // namespace derive

@@ -1,0 +1,38 @@
+// The generated C++ header: the embedding API of a model (see README, "Generated code").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "linear_solve.hpp"
+#include "mechanics.hpp"
+#include "op_count.hpp"
+
+namespace derive {
+
+struct GenerateOptions {
+    bool cse = true;                                  // off: every output printed in full
+    SolveMethod solve = SolveMethod::closed_form;     // how forward dynamics solves M ddq = b
+    std::string source_name;                          // the model file's name, for the first line
+};
+
+struct FunctionStats {
+    std::string function;
+    OpCount before, after;  // emitted without CSE, and as emitted
+};
+
+struct GeneratedHeader {
+    std::string file_name;  // <model name>.hpp
+    std::string text;
+    std::vector<FunctionStats> stats;
+};
+
+/// The header text for `model`: byte-identical for the same model, whatever the process,
+/// working folder, locale or order of declarations in the model file.
+GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const GenerateOptions& options);
+
+/// The solve method chosen when the user does not choose: by measurement (bench/), the
+/// closed form for nq ≤ 3, LDLᵀ above.
+SolveMethod default_solve_method(std::size_t nq);
+
+}  // namespace derive
