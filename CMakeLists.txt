@@ -23,6 +23,8 @@ find_package(CLI11 REQUIRED)
 add_library(derive_warnings INTERFACE)
 target_compile_options(derive_warnings INTERFACE -Wall -Wextra -Wshadow $<$<BOOL:${DERIVE_WARNINGS_AS_ERRORS}>:-Werror>)
 
+include(cmake/DeriveGenerate.cmake)
+
 add_subdirectory(derive)
 add_subdirectory(runtime)
 if(DERIVE_BUILD_EXAMPLES)

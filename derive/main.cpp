@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     generate->add_flag("--no-cse", gen.no_cse, "Emit every output in full, without common-subexpression elimination");
     generate->add_option("--solve", gen.solve, "How forward dynamics solves M ddq = b: auto (closed form for nq <= 3), closed, ldlt")
         ->check(CLI::IsMember({"auto", "closed", "ldlt"}));
+    generate->add_option("--namespace", gen.name_space, "Namespace and header name instead of the model's name");
 
     try {
         app.parse(argc, argv);

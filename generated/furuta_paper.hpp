@@ -215,8 +215,8 @@ inline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)
     const T x_1 = b_0*i_0_1 + b_1*i_1_1;
     const T s0_0 = -T(2.0)*t0_p4*x[3];
     const T s0_1 = T(2.0)*t0_p7;
-    const T r1_0 = T(2.0)*t0_p11*t0_p6 + ddq[1]*t0_p5 + t0_4*t0_p9 - T(2.0)*ddq[0]*t0_p4 - T(2.0)*t0_p10*t0_p11;
-    const T r1_1 = ddq[0]*t0_p5 + t0_3*t0_p8 + t0_5*t0_p10 - t0_5*t0_p6;
+    const T r1_0 = T(2.0)*t0_p11*t0_p6 + t0_4*t0_p9 + t0_p5*x_1 - T(2.0)*t0_p10*t0_p11 - T(2.0)*t0_p4*x_0;
+    const T r1_1 = t0_3*t0_p8 + t0_5*t0_p10 + t0_p5*x_0 - t0_5*t0_p6;
     const T s1_0 = T(2.0)*t0_p5*x[3] - T(2.0)*t0_p7;
     const T w0_0 = T(1.0);
     for (int i = 0; i < nx * nx; ++i) A[i] = T(0);

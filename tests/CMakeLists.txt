@@ -20,3 +20,27 @@ derive_add_test(test_model_file)
 derive_add_test(test_mechanics)
 derive_add_test(test_paper_check)
 derive_add_test(test_cli)
+derive_add_test(test_generated_files)
+
+# Generated code: the checked-in header, and variants generated at build time by
+# derive_generate() (the CMake function users call for their own models).
+find_package(Eigen3 REQUIRED NO_MODULE)
+derive_add_test(test_generated_code)
+target_include_directories(test_generated_code PRIVATE ${PROJECT_SOURCE_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_generated_code PRIVATE Eigen3::Eigen)
+derive_generate(TARGET test_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/models/furuta_paper.toml
+                NAMESPACE furuta_paper_nocse OPTIONS --no-cse)
+derive_generate(TARGET test_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/models/furuta_paper.toml
+                NAMESPACE furuta_paper_ldlt OPTIONS --solve ldlt)
+derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml)
+derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml
+                NAMESPACE cart_double_pendulum_ldlt OPTIONS --solve ldlt)
+
+# The generated headers compile clean under strict warnings, with g++ and with clang++.
+set(strict_flags -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Werror
+    -I${PROJECT_SOURCE_DIR}/generated -I${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME "generated headers compile clean with g++" COMMAND g++ ${strict_flags} ${CMAKE_CURRENT_SOURCE_DIR}/generated_warnings.cpp)
+find_program(CLANGXX clang++)
+if(CLANGXX)
+  add_test(NAME "generated headers compile clean with clang++" COMMAND ${CLANGXX} ${strict_flags} ${CMAKE_CURRENT_SOURCE_DIR}/generated_warnings.cpp)
+endif()

@@ -143,11 +143,12 @@ private:
 class HeaderWriter {
 public:
     HeaderWriter(const Model& model, const Mechanics& mech, const GenerateOptions& options)
-        : model_(model), mech_(mech), options_(options), n_(static_cast<unsigned>(model.nq())) {}
+        : model_(model), mech_(mech), options_(options), n_(static_cast<unsigned>(model.nq())),
+          ns_(options.name_space.empty() ? model.name : options.name_space) {}
 
     GeneratedHeader write() {
         GeneratedHeader h;
-        h.file_name = model_.name + ".hpp";
+        h.file_name = ns_ + ".hpp";
         std::ostringstream out;
         preamble(out);
         mass_matrix(out);
@@ -158,7 +159,7 @@ public:
         energies(out);
         rhs(out);
         rhs_jacobian(out);
-        out << "}  // namespace " << model_.name << "\n";
+        out << "}  // namespace " << ns_ << "\n";
         h.text = out.str();
         h.stats = stats_;
         return h;
@@ -213,7 +214,7 @@ private:
         out << "\n//   x [nx = 2 nq] = [q; dq], dx = [dq; ddq]\n//   parameters (members of Params):";
         for (const auto& p : model_.parameters) out << " " << p.name;
         out << "\n//   Units: SI, as the model file gives them.\n";
-        out << "#pragma once\n\n#include <cmath>\n\nnamespace " << model_.name << " {\n\n";
+        out << "#pragma once\n\n#include <cmath>\n\nnamespace " << ns_ << " {\n\n";
         out << "constexpr int nq = " << n_ << ";\nconstexpr int nu = " << model_.nu() << ";\nconstexpr int nx = 2 * nq;\n"
             << "constexpr int np = " << model_.parameters.size() << ";\n\n";
         auto names = [&](const char* what, const std::vector<std::string>& list) {
@@ -378,7 +379,7 @@ private:
             for (unsigned i = 0; i < n_; ++i) {
                 col.rhs[i] = GiNaC::expand(col.rhs[i]);
                 if (!col.rhs[i].is_zero())
-                    late.push_back({"const T " + col.tag + "_" + std::to_string(i), names(col.rhs[i]).subs(to_solution)});
+                    late.push_back({"const T " + col.tag + "_" + std::to_string(i), names(col.rhs[i].subs(to_solution))});
             }
         body.block(mass_and_bias_targets(names), middle, late);
 
@@ -408,6 +409,7 @@ private:
     const Mechanics& mech_;
     const GenerateOptions& options_;
     unsigned n_;
+    std::string ns_;
     std::vector<FunctionStats> stats_;
 };
 

@@ -14,6 +14,7 @@ struct GenerateOptions {
     bool cse = true;                                  // off: every output printed in full
     SolveMethod solve = SolveMethod::closed_form;     // how forward dynamics solves M ddq = b
     std::string source_name;                          // the model file's name, for the first line
+    std::string name_space;                           // namespace and file name; empty: the model's name
 };
 
 struct FunctionStats {

@@ -123,6 +123,9 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
               : options.solve == "ldlt" ? SolveMethod::ldlt
                                         : default_solve_method(model.nq());
     g.source_name = std::filesystem::path(options.model).filename().string();
+    g.name_space = options.name_space;
+    if (!g.name_space.empty() && !is_cpp_identifier(g.name_space))
+        throw InputError({"--namespace", 0, 0}, "'" + g.name_space + "' is not a C++ identifier");
     GeneratedHeader header = generate_header(model, mech, g);
     timer.stage("emit");
     std::error_code ec;

@@ -27,6 +27,7 @@ struct GenerateCommandOptions {
     std::string model, output_dir;
     bool stats = false, no_cse = false;
     std::string solve = "auto";  // auto, closed, ldlt
+    std::string name_space;      // empty: the model's name
 };
 /// Writes <output_dir>/<model name>.hpp (atomically); --stats prints operation counts.
 int run_generate(const CommonOptions& common, const GenerateCommandOptions& options);

@@ -343,6 +343,8 @@ private:
 
 }  // namespace
 
+bool is_cpp_identifier(const std::string& name) { return is_identifier(name) && !reserved_names().count(name); }
+
 std::string read_input_file(const std::string& path, std::size_t max_bytes) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError({path, 0, 0}, "cannot open file");
