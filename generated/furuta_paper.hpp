@@ -117,11 +117,10 @@ inline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const 
     const T b_1 = dq[0]*dq[0]*t0_p4 + p.g*t0_1*t0_p1;
     const T det = m_0_0*m_1_1 - m_0_1*m_0_1;
     const T inv_det = T(1.0)/det;
-    const T i_0_0 = inv_det*m_1_1;
-    const T i_0_1 = -inv_det*m_0_1;
-    const T i_1_1 = inv_det*m_0_0;
-    const T x_0 = b_0*i_0_0 + b_1*i_0_1;
-    const T x_1 = b_0*i_0_1 + b_1*i_1_1;
+    const T x_adj0 = b_0*m_1_1 - b_1*m_0_1;
+    const T x_adj1 = b_1*m_0_0 - b_0*m_0_1;
+    const T x_0 = inv_det*x_adj0;
+    const T x_1 = inv_det*x_adj1;
     ddq[0] = x_0;
     ddq[1] = x_1;
 }

@@ -279,10 +279,7 @@ private:
         CodeNames names(model_, false);
         Body body(options_.cse);
         LinearSolveRecipe solve(n_, options_.solve);
-        std::vector<Statement> middle = solve.factor();
-        auto x = solve.solve(b_symbols(), "x");
-        middle.insert(middle.end(), x.begin(), x.end());
-        body.block(mass_and_bias_targets(names), middle);
+        body.block(mass_and_bias_targets(names), solve.factor_and_solve_once(b_symbols(), "x"));
         for (unsigned i = 0; i < n_; ++i) body.line("ddq[" + std::to_string(i) + "] = x_" + std::to_string(i) + ";");
         finish(out, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
                "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q).\n", body, {"p", "q", "dq", "u"});

@@ -33,10 +33,12 @@ LinearSolveRecipe::LinearSolveRecipe(unsigned n, SolveMethod method) : n_(n), me
         GiNaC::matrix inv = M.inverse();
         ex det = M.determinant();
         inverse_.resize(n * n);
+        adjugate_.resize(n * n);
         for (unsigned i = 0; i < n; ++i)
             for (unsigned j = i; j < n; ++j) {
                 symbol s(index_name("i", i, j));
-                factor_.emplace_back(s, GiNaC::normal(inv(i, j) * det).expand() * inv_det);
+                adjugate_[i * n + j] = adjugate_[j * n + i] = GiNaC::normal(inv(i, j) * det).expand();
+                factor_.emplace_back(s, adjugate_[i * n + j] * inv_det);
                 inverse_[i * n + j] = inverse_[j * n + i] = s;
             }
         return;
@@ -58,6 +60,26 @@ LinearSolveRecipe::LinearSolveRecipe(unsigned n, SolveMethod method) : n_(n), me
             factor_.emplace_back(l_[i * n + j], lij * e_[j]);
         }
     }
+}
+
+std::vector<Statement> LinearSolveRecipe::factor_and_solve_once(const std::vector<ex>& b, const std::string& tag) const {
+    if (method_ != SolveMethod::closed_form) {
+        std::vector<Statement> out = factor_;
+        auto x = solve(b, tag);
+        out.insert(out.end(), x.begin(), x.end());
+        return out;
+    }
+    std::vector<Statement> out(factor_.begin(), factor_.begin() + 2);  // det, inv_det
+    const symbol inv_det = GiNaC::ex_to<symbol>(ex(factor_[1].first));
+    for (unsigned i = 0; i < n_; ++i) {
+        ex y = 0;
+        for (unsigned j = 0; j < n_; ++j) y += adjugate_[i * n_ + j] * b[j];
+        symbol s(tag + "_adj" + std::to_string(i));
+        out.emplace_back(s, y.expand());
+    }
+    for (unsigned i = 0; i < n_; ++i)
+        out.emplace_back(symbol(tag + "_" + std::to_string(i)), symbol(tag + "_adj" + std::to_string(i)) * inv_det);
+    return out;
 }
 
 const symbol& LinearSolveRecipe::m(unsigned i, unsigned j) const { return m_[i * n_ + j]; }

@@ -30,12 +30,17 @@ public:
     /// Statements computing x = M⁻¹ b; the last n statements define x, named tag_0 ... tag_{n-1}.
     std::vector<Statement> solve(const std::vector<GiNaC::ex>& b, const std::string& tag) const;
 
+    /// For exactly one solve: factor and solve together, x = adj(M) b / det(M) in closed form,
+    /// so that adj(M) b is computed while the division runs (shorter critical path).
+    std::vector<Statement> factor_and_solve_once(const std::vector<GiNaC::ex>& b, const std::string& tag) const;
+
 private:
     unsigned n_;
     SolveMethod method_;
     std::vector<GiNaC::symbol> m_;
     std::vector<Statement> factor_;
     std::vector<GiNaC::ex> inverse_;     // closed form: entries of M⁻¹ (symbols), row-major
+    std::vector<GiNaC::ex> adjugate_;    // closed form: entries of adj(M) in the m_i_j, row-major
     std::vector<GiNaC::symbol> l_, e_;   // ldlt: unit lower factor (row-major), 1/d
 };
 
