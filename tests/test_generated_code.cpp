@@ -105,7 +105,7 @@ void check_against_ginac(const char* model_file) {
     for (int k = 0; k < samples; ++k) {
         Sample<Api> s = draw<Api>(rng);
         Reference<Api> ref(model, mech, s);
-        INFO(Api::name, " sample ", k);
+        INFO(std::string(Api::name), " sample ", k);
         std::vector<double> out(n * n), ddq(n), Q(n);
         Api::mass_matrix(s.p, s.q(), out.data());
         Mat M = ref.matrix(mech.M);
@@ -135,7 +135,7 @@ void check_physics() {
     const int n = Api::nq, nx = Api::nx, nu = Api::nu;
     for (int k = 0; k < samples; ++k) {
         Sample<Api> s = draw<Api>(rng);
-        INFO(Api::name, " sample ", k);
+        INFO(std::string(Api::name), " sample ", k);
         std::vector<double> Mv(n * n), Cv(n * n), A(nx * nx), B(nx * std::max(nu, 1)), f(nx), fp(nx), fm(nx);
 
         // M symmetric positive definite.
@@ -179,14 +179,15 @@ void check_physics() {
             Mat Bfd(nx, nu);
             for (int j = 0; j < nu; ++j) {
                 std::vector<double> up = s.u, um = s.u;
-                up[j] += 1e-6;
-                um[j] -= 1e-6;
+                up[j] += 1e-2;
+                um[j] -= 1e-2;
                 Api::rhs(s.p, s.x.data(), up.data(), fp.data());
                 Api::rhs(s.p, s.x.data(), um.data(), fm.data());
-                for (int i = 0; i < nx; ++i) Bfd(i, j) = (fp[i] - fm[i]) / 2e-6;
+                for (int i = 0; i < nx; ++i) Bfd(i, j) = (fp[i] - fm[i]) / 2e-2;
             }
-            // rhs is linear in u: the differences are exact up to rounding.
-            CHECK(relative_error(column_major(B.data(), nx, nu), Bfd) < 1e-8);
+            // rhs is linear in u, so a large step has no truncation error; rounding is
+            // eps |f| / step ≈ 1e-14 of |B| for accelerations of ~100.
+            CHECK(relative_error(column_major(B.data(), nx, nu), Bfd) < 1e-10);
         }
 
         // ∂K/∂dq = M dq, with the dual-number scalar seeded on each velocity.
