@@ -1,1 +1,7 @@
-# examples
+# Examples: the paper's Section 7 experiment, simulated from generated code.
+add_executable(paper_experiment paper_experiment/main.cpp paper_experiment/models.cpp paper_experiment/plots.cpp)
+target_link_libraries(paper_experiment PRIVATE derive_runtime CLI11::CLI11 derive_warnings)
+# The models are generated from derive/models at build time: edit a model file, rebuild, rerun.
+foreach(model furuta_paper)
+  derive_generate(TARGET paper_experiment MODEL ${PROJECT_SOURCE_DIR}/derive/models/${model}.toml)
+endforeach()

@@ -27,7 +27,7 @@ derive_add_test(test_generated_files)
 find_package(Eigen3 REQUIRED NO_MODULE)
 derive_add_test(test_generated_code)
 target_include_directories(test_generated_code PRIVATE ${PROJECT_SOURCE_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_generated_code PRIVATE Eigen3::Eigen)
+target_link_libraries(test_generated_code PRIVATE Eigen3::Eigen derive_runtime)
 derive_generate(TARGET test_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/models/furuta_paper.toml
                 NAMESPACE furuta_paper_nocse OPTIONS --no-cse)
 derive_generate(TARGET test_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/models/furuta_paper.toml

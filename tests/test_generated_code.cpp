@@ -13,16 +13,16 @@
 #include "furuta_paper.hpp"
 #include "furuta_paper_ldlt.hpp"
 #include "furuta_paper_nocse.hpp"
-#include "generated_api.hpp"
+#include "derive_runtime/generated_api.hpp"
 #include "mechanics.hpp"
 #include "model_file.hpp"
 #include "test_support.hpp"
 
-DERIVE_TEST_API(furuta_paper);
-DERIVE_TEST_API(furuta_paper_nocse);
-DERIVE_TEST_API(furuta_paper_ldlt);
-DERIVE_TEST_API(cart_double_pendulum);
-DERIVE_TEST_API(cart_double_pendulum_ldlt);
+DERIVE_API(furuta_paper);
+DERIVE_API(furuta_paper_nocse);
+DERIVE_API(furuta_paper_ldlt);
+DERIVE_API(cart_double_pendulum);
+DERIVE_API(cart_double_pendulum_ldlt);
 
 using derive::Mechanics;
 using derive::Model;

@@ -1,14 +1,16 @@
-// Adapters that give each generated namespace the same static interface, so one set of
-// generic tests runs over every generated variant.
+// DERIVE_API(ns): a struct ns_api whose static members forward to a generated namespace, so
+// that templates (the runtime's GeneratedModel, RK4, the tests) can take a model as a type.
 #pragma once
 
-#define DERIVE_TEST_API(NS)                                                                                    \
+#define DERIVE_API(NS)                                                                                    \
     struct NS##_api {                                                                                          \
         static constexpr int nq = NS::nq, nu = NS::nu, nx = NS::nx, np = NS::np;                               \
         static constexpr const char* name = #NS;                                                               \
         template <class T>                                                                                     \
         using Params = NS::Params<T>;                                                                          \
         static const char* parameter_name(int i) { return NS::parameter_names[i]; }                            \
+        static const char* coordinate_name(int i) { return NS::coordinate_names[i]; }                          \
+        static const char* input_name(int i) { return NS::input_names[i]; }                                    \
         template <class T>                                                                                     \
         static T* parameter(Params<T>& p, int i) { return NS::parameter(p, i); }                               \
         template <class T>                                                                                     \
