@@ -44,3 +44,13 @@ find_program(CLANGXX clang++)
 if(CLANGXX)
   add_test(NAME "generated headers compile clean with clang++" COMMAND ${CLANGXX} ${strict_flags} ${CMAKE_CURRENT_SOURCE_DIR}/generated_warnings.cpp)
 endif()
+
+# The runtime, on the checked-in generated header.
+derive_add_test(test_runtime)
+target_include_directories(test_runtime PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+target_link_libraries(test_runtime PRIVATE derive_runtime)
+
+# The example as a user runs it: statistics, CSV, plots, and every failure mode.
+derive_add_test(test_paper_experiment)
+add_dependencies(test_paper_experiment paper_experiment)
+target_compile_definitions(test_paper_experiment PRIVATE PAPER_EXPERIMENT="$<TARGET_FILE:paper_experiment>")
