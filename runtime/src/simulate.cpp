@@ -47,13 +47,16 @@ std::vector<std::string> solver_names() {
 }
 
 bool RightHandSide::operator()(double t, const double* x, double* dx) const {
+    evaluate(t, x, dx);
+    return finite(t, x, dx, "right-hand side");
+}
+
+bool RightHandSide::finite(double t, const double* x, const double* dx, const char* what) const {
     const int nx = model->info().nx();
-    inputs_at(t, u.data());
-    model->rhs(x, u.data(), dx);
     for (int i = 0; i < nx; ++i)
         if (!std::isfinite(dx[i]) || !std::isfinite(x[i])) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "non-finite right-hand side at t = %.9g s", t);
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "non-finite %s at t = %.9g s", what, t);
             error = std::string(buf) + " (state " + describe_state(x, nx) + ", derivative " + describe_state(dx, nx) + ")";
             return false;
         }

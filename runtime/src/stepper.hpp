@@ -24,6 +24,13 @@ struct RightHandSide {
     }
     /// Returns false (and sets `error`) if x, u or f(t, x) is not finite.
     bool operator()(double t, const double* x, double* dx) const;
+    /// f(t, x) without the finiteness check (RK4 checks each step's result instead).
+    void evaluate(double t, const double* x, double* dx) const {
+        inputs_at(t, u.data());
+        model->rhs(x, u.data(), dx);
+    }
+    /// Sets `error` and returns false if x or dx has a non-finite entry.
+    bool finite(double t, const double* x, const double* dx, const char* what) const;
     bool jacobian(double t, const double* x, double* A) const;
 };
 

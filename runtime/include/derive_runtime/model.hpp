@@ -2,9 +2,13 @@
 // the generated functions are pure; this object only holds the parameters).
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "derive_runtime/rk4.hpp"
+#include "derive_runtime/signals.hpp"
 
 namespace derive_runtime {
 
@@ -30,6 +34,12 @@ public:
     virtual bool set_parameter(const std::string& name, double value) = 0;
     virtual double parameter(const std::string& name) const = 0;
     virtual std::unique_ptr<Model> clone() const = 0;
+    /// `steps` RK4 steps of size h from (t, x), inputs sampled at every stage time (from the
+    /// left at `segment_end`). Compiled against the generated code, so no virtual call per
+    /// stage. Returns the number of steps completed; fewer than `steps` if a step produced a
+    /// non-finite state (x is then the last finite state).
+    virtual long rk4_steps(double t, double h, long steps, const std::vector<const Signal*>& inputs, double segment_end,
+                           double* x) const = 0;
 };
 
 /// Adapts the struct made by DERIVE_API(ns) (see generated_api.hpp).
@@ -62,6 +72,36 @@ public:
         return slot ? *slot : 0.0;
     }
     std::unique_ptr<Model> clone() const override { return std::make_unique<GeneratedModel>(*this); }
+
+    long rk4_steps(double t, double h, long steps, const std::vector<const Signal*>& inputs, double segment_end,
+                   double* x) const override {
+        constexpr int n = Api::nx, nu = Api::nu > 0 ? Api::nu : 1;
+        double k1[n], k2[n], k3[n], k4[n], y[n], next[n], u[nu] = {};
+        auto sample = [&](double at) {
+            for (int j = 0; j < Api::nu; ++j) u[j] = inputs[static_cast<std::size_t>(j)]->value(at, at >= segment_end);
+        };
+        for (long k = 0; k < steps; ++k) {
+            const double s = t + static_cast<double>(k) * h;
+            sample(s);
+            Api::rhs(p_, x, u, k1);
+            for (int i = 0; i < n; ++i) y[i] = x[i] + h / 2 * k1[i];
+            sample(s + h / 2);
+            Api::rhs(p_, y, u, k2);
+            for (int i = 0; i < n; ++i) y[i] = x[i] + h / 2 * k2[i];
+            Api::rhs(p_, y, u, k3);
+            for (int i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
+            sample(s + h);
+            Api::rhs(p_, y, u, k4);
+            bool finite = true;
+            for (int i = 0; i < n; ++i) {
+                next[i] = x[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+                finite = finite && std::isfinite(next[i]);
+            }
+            if (!finite) return k;
+            for (int i = 0; i < n; ++i) x[i] = next[i];
+        }
+        return steps;
+    }
     typename Api::template Params<double>& params() { return p_; }
 
 private:
