@@ -37,7 +37,7 @@ TEST_CASE("every solver runs the experiment, and --param changes the result with
     }
     auto heavy = run(exe + " --t-end 1 --param m1=0.5 --out '" + dir + "/heavy.csv'");
     CHECK(heavy.status == 0);
-    CHECK(read_file(dir + "/heavy.csv") != read_file(dir + "/cvode-bdf.csv"));
+    CHECK(read_file(dir + "/heavy.csv") != read_file(dir + "/arkode-erk.csv"));
     auto hanging = run(exe + " --t-end 1 --initial hanging --out '" + dir + "/hanging.csv'");
     CHECK(hanging.status == 0);
     CHECK(read_file(dir + "/hanging.csv").find("\n0,0,3.1415926535897931,0,0,0\n") != std::string::npos);
@@ -58,7 +58,7 @@ TEST_CASE("forced failures: step limit, NaN in the right-hand side, negative tol
     std::string dir = temp_folder("pe-fail");
     write_file(dir + "/keep.csv", "previous contents\n");
 
-    auto steps = run(exe + " --max-steps 2 --out '" + dir + "/keep.csv'");
+    auto steps = run(exe + " --solver cvode-bdf --max-steps 2 --out '" + dir + "/keep.csv'");
     CHECK(steps.status == 3);
     CHECK(steps.out.find("CVode failed with CV_TOO_MUCH_WORK (-1) at t = ") != std::string::npos);
     CHECK(steps.out.find("step size h = ") != std::string::npos);
@@ -67,7 +67,7 @@ TEST_CASE("forced failures: step limit, NaN in the right-hand side, negative tol
     REQUIRE(exists(dir + "/keep.partial.csv"));
     CHECK(read_file(dir + "/keep.partial.csv").rfind("t,theta0,theta1,dtheta0,dtheta1,tau\n0,0,0,0,0,0\n", 0) == 0);
 
-    auto nan = run(exe + " --param g=nan --out '" + dir + "/nan.csv'");
+    auto nan = run(exe + " --solver cvode-bdf --param g=nan --out '" + dir + "/nan.csv'");
     CHECK(nan.status == 3);
     CHECK(nan.out.find("non-finite right-hand side at t = ") != std::string::npos);
     CHECK(!exists(dir + "/nan.csv"));

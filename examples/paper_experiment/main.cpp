@@ -6,7 +6,8 @@
 // dtheta1]. Initial state: at rest, pendulum upright (theta0 = theta1 = 0, Fig. 5a), or
 // hanging (theta1 = pi) with --initial hanging. Input: tau = 0 until t = 0.2 s, then 0.5 N·m
 // (a step; the integrator restarts there and never steps across it). Horizon 5 s.
-// Tolerances: rtol 1e-6, atol 1e-9 by default; rk4 uses a fixed step (--step, 1e-4 s).
+// Solver: arkode-erk (Dormand-Prince) by default, the fastest here (see README); tolerances
+// rtol 1e-6, atol 1e-9 by default; rk4 uses a fixed step (--step, 1e-4 s).
 //
 // Writes the CSV t,theta0,theta1,dtheta0,dtheta1,tau at t = k·dt-out (default 0.01 s), angles
 // unwrapped, with --out; the paper's figures as PNG with --plots DIR; prints statistics.
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> model_names;
     for (const auto& m : available_models()) model_names.push_back(m.name);
 
-    std::string model_name = "furuta_paper", initial = "upright", solver = "cvode-bdf", out, plots;
+    std::string model_name = "furuta_paper", initial = "upright", solver = "arkode-erk", out, plots;
     std::vector<std::string> params;
     derive_runtime::SimulationOptions options;
     CLI::App app{"The paper's Section 7 experiment: a 0.5 N·m torque step at t = 0.2 s, for 5 s", "paper_experiment"};
