@@ -20,6 +20,7 @@ derive_add_test(test_model_file)
 derive_add_test(test_mechanics)
 derive_add_test(test_paper_check)
 derive_add_test(test_cli)
+derive_add_test(test_bad_models)
 derive_add_test(test_generated_files)
 
 # Generated code: the checked-in header, and variants generated at build time by

@@ -113,6 +113,11 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
     Mechanics mech = derive_mechanics(model);
     timer.stage("derive");
     // A singular or indefinite M has no forward dynamics: refuse before emitting code for it.
+    for (std::size_t i = 0; i < model.nq(); ++i)
+        if (mech.M(static_cast<unsigned>(i), static_cast<unsigned>(i)).is_zero())
+            throw InputError(model.coordinates[i].pos, "coordinate '" + model.coordinates[i].name +
+                                                           "' has no inertia (M[" + std::to_string(i) + "," + std::to_string(i) +
+                                                           "] = 0): the mass matrix is singular");
     std::string where;
     if (!mass_matrix_positive_definite(model, mech.M, where))
         throw InputError({options.model, 0, 0}, "the mass matrix is singular or indefinite: " + where);

@@ -1,7 +1,9 @@
 // Recursive-descent parser: expression := sum; builds GiNaC expressions directly.
 #include "expression_parser.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <functional>
 
 namespace derive {
@@ -33,7 +35,30 @@ public:
         ex e = sum();
         skip_space();
         if (!at_end()) fail(pos_, std::string("unexpected '") + text_[pos_] + "'");
+        if (expanded_terms(e) > max_expanded_terms)
+            fail(0, "expression would expand to more than " + std::to_string(static_cast<long>(max_expanded_terms)) + " terms");
         return e;
+    }
+
+    // An upper bound on the number of terms of e.expand(), without expanding; saturates.
+    static double expanded_terms(const ex& e) {
+        constexpr double cap = 1e30;
+        if (GiNaC::is_a<GiNaC::add>(e)) {
+            double n = 0;
+            for (std::size_t i = 0; i < e.nops(); ++i) n = std::min(cap, n + expanded_terms(e.op(i)));
+            return n;
+        }
+        if (GiNaC::is_a<GiNaC::mul>(e)) {
+            double n = 1;
+            for (std::size_t i = 0; i < e.nops(); ++i) n = std::min(cap, n * expanded_terms(e.op(i)));
+            return n;
+        }
+        if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+            GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
+            double base = expanded_terms(e.op(0));
+            return base <= 1 ? 1 : std::min(cap, std::pow(base, GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double()));
+        }
+        return 1;  // symbols, numbers, function calls, other powers: one term each
     }
 
 private:
@@ -127,6 +152,9 @@ private:
         std::size_t at = pos_;
         if (accept('^')) {
             ex exponent = unary();  // right associative: a^b^c = a^(b^c); a^-1 allowed
+            if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer() &&
+                GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent)) > max_integer_exponent)
+                fail(at, "exponent larger than " + std::to_string(max_integer_exponent));
             return guarded(at, [&] { return GiNaC::pow(base, exponent); });
         }
         return base;

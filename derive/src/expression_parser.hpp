@@ -17,6 +17,14 @@ using SymbolTable = std::map<std::string, GiNaC::ex>;
 /// recursion would exhaust the stack (GiNaC's own parser crashes near 10 000 levels).
 inline constexpr int max_expression_depth = 256;
 
+/// Largest number of terms an expression may have once expanded (bounded from above without
+/// expanding it): the derivation expands every expression, and GiNaC cannot be interrupted.
+/// A rigid-body model's energies have tens to hundreds of terms.
+inline constexpr double max_expanded_terms = 20000;
+
+/// Largest integer exponent accepted; a mechanical model needs small powers.
+inline constexpr long max_integer_exponent = 64;
+
 /// Parses `text` (GiNaC syntax: + - * / ^, parentheses, sin cos tan sqrt exp log abs, Pi)
 /// against `symbols` only: an unknown name is an error, never a new symbol. Decimal
 /// literals become exact rationals (0.25 is 1/4) so that symbolic comparisons are exact.

@@ -17,6 +17,7 @@ namespace derive {
 struct Coordinate {
     std::string name, unit, description;
     GiNaC::symbol q, dq, ddq;
+    SourcePos pos;  // of its declaration
 };
 
 /// A constant of the model with its default value (SI units).

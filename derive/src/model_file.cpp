@@ -82,8 +82,7 @@ private:
             claim("dd" + name, pos, "acceleration of coordinate");
             model_.coordinates.push_back({name, doc_.optional_string(c, "unit", "rad"),
                                           doc_.optional_string(c, "description"), GiNaC::symbol(), GiNaC::symbol(),
-                                          GiNaC::symbol()});
-            coordinate_pos_.push_back(pos);
+                                          GiNaC::symbol(), pos});
         }
 
         if (const toml::table* params = doc_.optional_table(doc_.root(), "parameters", "the model")) {
@@ -288,7 +287,7 @@ private:
                 used = used || uses(b.rate) || uses(b.potential);
                 for (const auto& r : b.orientation) used = used || uses(r.angle);
             }
-            if (!used) throw InputError(coordinate_pos_[i], "coordinate '" + c.name + "' appears in no position, rate or orientation: the model cannot move it");
+            if (!used) throw InputError(c.pos, "coordinate '" + c.name + "' appears in no position, rate or orientation: the model cannot move it");
         }
     }
 
@@ -337,7 +336,6 @@ private:
     Model model_;
     SymbolTable table_;
     std::map<std::string, SourcePos> claimed_;
-    std::vector<SourcePos> coordinate_pos_;
     std::vector<const toml::table*> body_tables_;
 };
 
