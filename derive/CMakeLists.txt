@@ -12,6 +12,7 @@ add_library(derive_lib STATIC
   src/expression_diff.cpp
   src/paper.cpp
   src/paper_diff.cpp
+  src/model_diff.cpp
   src/report.cpp
   src/cse.cpp
   src/op_count.cpp

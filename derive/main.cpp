@@ -37,6 +37,13 @@ int main(int argc, char** argv) {
     check_cmd->add_flag("--json", check.json, "Print the result as JSON");
     check_cmd->footer("Exit status: 0 when nothing differs, 1 when something differs, 2 on error.");
 
+    DiffOptions diff;
+    CLI::App* diff_cmd = app.add_subcommand("diff", "Compare two models' K, U, L, M, C, G and Q term by term");
+    diff_cmd->add_option("MODEL_A", diff.model_a, "Model file (TOML)")->required();
+    diff_cmd->add_option("MODEL_B", diff.model_b, "Model file to compare with (same coordinates)")->required();
+    diff_cmd->add_flag("--json", diff.json, "Print the result as JSON");
+    diff_cmd->footer("Exit status: 0 when nothing differs, 1 when something differs, 2 on error.");
+
     GenerateCommandOptions gen;
     CLI::App* generate = app.add_subcommand("generate", "Write optimized, dependency-free C++ for M, C, G, dynamics, energies, Jacobians");
     generate->add_option("MODEL", gen.model, "Model file (TOML)")->required();
@@ -60,6 +67,7 @@ int main(int argc, char** argv) {
         if (*equations) return run_equations(common, eq);
         if (*check_cmd) return run_check(common, check);
         if (*generate) return run_generate(common, gen);
+        if (*diff_cmd) return run_diff(common, diff);
     } catch (const InputError& e) {
         std::cerr << e.what() << "\n";
     } catch (const OutputError& e) {

@@ -2,6 +2,6 @@
 add_executable(paper_experiment paper_experiment/main.cpp paper_experiment/models.cpp paper_experiment/plots.cpp)
 target_link_libraries(paper_experiment PRIVATE derive_runtime CLI11::CLI11 derive_warnings)
 # The models are generated from derive/models at build time: edit a model file, rebuild, rerun.
-foreach(model furuta_paper)
+foreach(model furuta_paper furuta_full)
   derive_generate(TARGET paper_experiment MODEL ${PROJECT_SOURCE_DIR}/derive/models/${model}.toml)
 endforeach()

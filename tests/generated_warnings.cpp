@@ -1,6 +1,7 @@
 // Compiled (not run) by the warning tests: every generated header, every function, for
 // T = double, float and a dual number, under -Wall -Wextra -Wshadow -Wconversion -Werror.
 #include "dual.hpp"
+#include "furuta_full.hpp"
 #include "furuta_paper.hpp"
 
 
@@ -23,9 +24,13 @@
     }
 
 DERIVE_INSTANTIATE(furuta_paper)
+DERIVE_INSTANTIATE(furuta_full)
 
 int main() {
     instantiate_furuta_paper<double>();
     instantiate_furuta_paper<float>();
     instantiate_furuta_paper<ad::Dual>();
+    instantiate_furuta_full<double>();
+    instantiate_furuta_full<float>();
+    instantiate_furuta_full<ad::Dual>();
 }

@@ -54,6 +54,22 @@ TEST_CASE("two processes in other folders, time zones and locales write identica
     CHECK(read_file(a + "/furuta_paper.hpp").find(a) == std::string::npos);  // no absolute path
 }
 
+TEST_CASE("every model generates the same bytes in ten processes") {
+    // GiNaC's internal order changes with the process (ASLR); one bad path in the emitter
+    // shows up as an occasional difference, so ten runs per model.
+    for (const auto& f : model_files()) {
+        std::string first;
+        for (int run_index = 0; run_index < 10; ++run_index) {
+            std::string out = temp_folder("ten-" + std::to_string(run_index));
+            REQUIRE(run(derive_binary() + " generate '" + source_path("derive/models/" + f) + "' -o '" + out + "'").status == 0);
+            std::string text = read_file(out + "/" + f.substr(0, f.size() - 5) + ".hpp");
+            if (run_index == 0) first = text;
+            INFO(f, " run ", run_index);
+            CHECK(text == first);
+        }
+    }
+}
+
 TEST_CASE("a file with its declarations in another order generates the same code") {
     std::string a = temp_folder("order-a"), b = temp_folder("order-b");
     REQUIRE(run(derive_binary() + " generate '" + source_path("derive/models/furuta_paper.toml") + "' -o '" + a + "'").status == 0);

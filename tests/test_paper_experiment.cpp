@@ -49,7 +49,7 @@ TEST_CASE("an unknown parameter or model is an error that lists the valid ones")
     CHECK(r.out.find("unknown parameter 'mass' of furuta_paper; valid: I0, I1, L0, L1, g, l1, m1") != std::string::npos);
     auto m = run(exe + " --model nope");
     CHECK(m.status == 2);
-    CHECK(m.out.find("built with: furuta_paper") != std::string::npos);
+    CHECK(m.out.find("built with: furuta_paper, furuta_full") != std::string::npos);
     auto bad = run(exe + " --param m1=abc");
     CHECK(bad.status == 2);
 }

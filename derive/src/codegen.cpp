@@ -61,9 +61,11 @@ public:
     /// `late` targets. With CSE all targets share temporaries; those that need a symbol
     /// defined in `middle` are emitted after it.
     void block(const std::vector<Target>& early, const std::vector<Statement>& middle = {}, const std::vector<Target>& late = {}) {
+        // Expanded, so that no sum sits inside a product: GiNaC normalizes the sign of such a
+        // sum by its first term, and its term order changes from process to process.
         std::vector<ex> values;
-        for (const auto& t : early) values.push_back(t.value);
-        for (const auto& t : late) values.push_back(t.value);
+        for (const auto& t : early) values.push_back(GiNaC::expand(t.value));
+        for (const auto& t : late) values.push_back(GiNaC::expand(t.value));
         for (const ex& v : values) before_ += count_operations(v);
         std::set<ex, GiNaC::ex_is_less> defined_late;
         for (const auto& s : middle) defined_late.insert(s.first);
@@ -76,9 +78,9 @@ public:
             }
         };
         if (!cse_) {
-            for (const auto& t : early) assign(t.lvalue, t.value);
+            for (std::size_t i = 0; i < early.size(); ++i) assign(early[i].lvalue, values[i]);
             statements(middle);
-            for (const auto& t : late) assign(t.lvalue, t.value);
+            for (std::size_t i = 0; i < late.size(); ++i) assign(late[i].lvalue, values[early.size() + i]);
             return;
         }
         CseResult r = eliminate_common_subexpressions(values, "t" + std::to_string(blocks_++) + "_");

@@ -9,6 +9,7 @@
 #include "atomic_write.hpp"
 #include "codegen.hpp"
 #include "mechanics.hpp"
+#include "model_diff.hpp"
 #include "model_file.hpp"
 #include "paper.hpp"
 #include "paper_diff.hpp"
@@ -144,6 +145,23 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
             std::printf("%-18s %-62s %s\n", s.function.c_str(), s.before.str().c_str(), s.after.str().c_str());
     }
     return exit_ok;
+}
+
+}  // namespace derive
+
+namespace derive {
+
+int run_diff(const CommonOptions& common, const DiffOptions& options) {
+    StageTimer timer(common.verbose);
+    Model a = load_model_file(options.model_a);
+    Model b = load_model_file(options.model_b);
+    timer.stage("load models");
+    Mechanics ma = derive_mechanics(a), mb = derive_mechanics(b);
+    timer.stage("derive");
+    ModelDiff diff = diff_models(a, ma, b, mb);
+    timer.stage("diff");
+    std::cout << (options.json ? to_json(diff) : to_text(diff));
+    return diff.any_differs() ? exit_differs : exit_ok;
 }
 
 }  // namespace derive

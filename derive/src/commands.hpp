@@ -23,6 +23,13 @@ struct CheckOptions {
 };
 int run_check(const CommonOptions& common, const CheckOptions& options);
 
+struct DiffOptions {
+    std::string model_a, model_b;
+    bool json = false;
+};
+/// Term-by-term difference of two models' K, U, L, M, C, G, Q; exit 1 if any differs.
+int run_diff(const CommonOptions& common, const DiffOptions& options);
+
 struct GenerateCommandOptions {
     std::string model, output_dir;
     bool stats = false, no_cse = false;

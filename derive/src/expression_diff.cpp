@@ -51,6 +51,34 @@ std::vector<ex> unmatched(const std::vector<ex>& x, std::vector<ex> y) {
     return out;
 }
 
+// Pairs t and −t·sin²q (or −t·cos²q) read better as one term t·cos²q (t·sin²q).
+std::vector<ex> merge_pythagorean(const TrigCanonical& trig, std::vector<ex> terms) {
+    for (const ex& q : trig.angle_symbols()) {
+        const ex s2 = GiNaC::pow(GiNaC::sin(q), 2), c2 = GiNaC::pow(GiNaC::cos(q), 2);
+        for (bool merged = true; merged;) {
+            merged = false;
+            for (std::size_t i = 0; i < terms.size() && !merged; ++i)
+                for (std::size_t j = 0; j < terms.size() && !merged; ++j) {
+                    if (i == j) continue;
+                    for (const auto& [square, other] : {std::pair<ex, ex>{s2, c2}, std::pair<ex, ex>{c2, s2}})
+                        if ((terms[j] + terms[i] * square).expand().is_zero()) {
+                            terms[i] = terms[i] * other;
+                            terms.erase(terms.begin() + static_cast<std::ptrdiff_t>(j));
+                            merged = true;
+                            break;
+                        }
+                }
+        }
+    }
+    return terms;
+}
+
+ex sum_of(const std::vector<ex>& terms) {
+    ex s = 0;
+    for (const ex& t : terms) s += t;
+    return s;
+}
+
 }  // namespace
 
 TermDiff compare_terms(const TrigCanonical& trig, const matrix& a, const matrix& b) {
@@ -68,6 +96,7 @@ TermDiff compare_terms(const TrigCanonical& trig, const matrix& a, const matrix&
         for (unsigned j = 0; j < a.cols(); ++j) {
             diff(i, j) = trig.simplest(a(i, j) - b(i, j));
             if (!trig.is_zero(diff(i, j))) d.equal = false;
+            diff(i, j) = sum_of(merge_pythagorean(trig, terms_of(diff(i, j))));
         }
     d.difference = d.equal ? "0" : format_matrix(diff);
     if (d.equal) return d;
@@ -87,8 +116,8 @@ TermDiff compare_terms(const TrigCanonical& trig, const matrix& a, const matrix&
                     first = false;
                 }
             }
-            for (const ex& t : best_a) d.only_in_a.push_back(prefix(a, i, j) + format_expression(t));
-            for (const ex& t : best_b) d.only_in_b.push_back(prefix(a, i, j) + format_expression(t));
+            for (const ex& t : merge_pythagorean(trig, best_a)) d.only_in_a.push_back(prefix(a, i, j) + format_expression(t));
+            for (const ex& t : merge_pythagorean(trig, best_b)) d.only_in_b.push_back(prefix(a, i, j) + format_expression(t));
         }
     return d;
 }

@@ -38,7 +38,15 @@ LinearSolveRecipe::LinearSolveRecipe(unsigned n, SolveMethod method) : n_(n), me
             for (unsigned j = i; j < n; ++j) {
                 symbol s(index_name("i", i, j));
                 adjugate_[i * n + j] = adjugate_[j * n + i] = GiNaC::normal(inv(i, j) * det).expand();
-                factor_.emplace_back(s, adjugate_[i * n + j] * inv_det);
+                // A sum times inv_det would be a sum inside a product (see codegen.cpp):
+                // a sum gets a statement of its own first.
+                ex adj = adjugate_[i * n + j];
+                if (GiNaC::is_a<GiNaC::add>(adj)) {
+                    symbol a(index_name("a", i, j));
+                    factor_.emplace_back(a, adj);
+                    adj = a;
+                }
+                factor_.emplace_back(s, adj * inv_det);
                 inverse_[i * n + j] = inverse_[j * n + i] = s;
             }
         return;
@@ -57,6 +65,11 @@ LinearSolveRecipe::LinearSolveRecipe(unsigned n, SolveMethod method) : n_(n), me
             ex lij = m(i, j);
             for (unsigned k = 0; k < j; ++k) lij -= l_[i * n + k] * l_[j * n + k] * d[k];
             l_[i * n + j] = symbol(index_name("l", i, j));
+            if (GiNaC::is_a<GiNaC::add>(lij)) {  // no sum inside a product (see codegen.cpp)
+                symbol numerator(index_name("n", i, j));
+                factor_.emplace_back(numerator, lij);
+                lij = numerator;
+            }
             factor_.emplace_back(l_[i * n + j], lij * e_[j]);
         }
     }

@@ -27,6 +27,10 @@ GiNaC::exmap Model::parameter_values() const {
 }
 
 namespace {
+// Expanded: a sum inside a product may carry either sign from process to process in GiNaC.
+std::string text(const GiNaC::ex& e) { return format_expression(GiNaC::expand(e)); }
+std::string text(const GiNaC::matrix& m) { return format_matrix(GiNaC::ex_to<GiNaC::matrix>(GiNaC::expand(m))); }
+
 std::string exact(double v) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -43,18 +47,18 @@ std::string Model::canonical_text() const {
     for (const auto& b : bodies) {
         out << "body " << b.name << "\n";
         if (b.has_mass)
-            out << " mass " << format_expression(b.mass) << " position " << format_expression(b.position[0]) << ", "
-                << format_expression(b.position[1]) << ", " << format_expression(b.position[2]) << "\n";
-        if (b.rotation == Body::Rotation::scalar) out << " rotation " << format_expression(b.axis_inertia) << " " << format_expression(b.rate) << "\n";
+            out << " mass " << text(b.mass) << " position " << text(b.position[0]) << ", "
+                << text(b.position[1]) << ", " << text(b.position[2]) << "\n";
+        if (b.rotation == Body::Rotation::scalar) out << " rotation " << text(b.axis_inertia) << " " << text(b.rate) << "\n";
         if (b.rotation == Body::Rotation::tensor) {
             out << " orientation";
-            for (const auto& r : b.orientation) out << " " << r.axis << "(" << format_expression(r.angle) << ")";
-            out << "\n inertia " << format_matrix(b.inertia) << "\n";
+            for (const auto& r : b.orientation) out << " " << r.axis << "(" << text(r.angle) << ")";
+            out << "\n inertia " << text(b.inertia) << "\n";
         }
-        if (b.potential != 0) out << " potential " << format_expression(b.potential) << "\n";
+        if (b.potential != 0) out << " potential " << text(b.potential) << "\n";
     }
-    if (potential != 0) out << "potential " << format_expression(potential) << "\n";
-    if (has_gravity) out << "gravity " << format_expression(gravity[0]) << ", " << format_expression(gravity[1]) << ", " << format_expression(gravity[2]) << "\n";
+    if (potential != 0) out << "potential " << text(potential) << "\n";
+    if (has_gravity) out << "gravity " << text(gravity[0]) << ", " << text(gravity[1]) << ", " << text(gravity[2]) << "\n";
     return out.str();
 }
 

@@ -34,8 +34,7 @@ struct Entry {
 
 class Writer {
 public:
-    Writer(const Model& model, const Paper* paper, ReportFormat format, const TrigCanonical& trig)
-        : model_(model), paper_(paper), format_(format), trig_(trig) {}
+    Writer(const Paper* paper, ReportFormat format, const TrigCanonical& trig) : paper_(paper), format_(format), trig_(trig) {}
 
     void heading(const std::string& title) {
         switch (format_) {
@@ -77,7 +76,6 @@ private:
         return numbers;
     }
 
-    const Model& model_;
     const Paper* paper_;
     ReportFormat format_;
     const TrigCanonical& trig_;
@@ -88,7 +86,7 @@ private:
 
 std::string equations_report(const Model& model, const Mechanics& mech, const Paper* paper, ReportFormat format) {
     TrigCanonical trig = trig_canonical_for(model);
-    Writer w(model, paper, format, trig);
+    Writer w(paper, format, trig);
     auto scalar = [](const ex& e) { return matrix{{e}}; };
     if (format == ReportFormat::latex)
         w.out() << "\\documentclass{article}\n\\usepackage{amsmath}\n\\begin{document}\n";

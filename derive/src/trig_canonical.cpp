@@ -138,6 +138,12 @@ GiNaC::matrix TrigCanonical::simplest(const GiNaC::matrix& m) const {
     return r;
 }
 
+std::vector<ex> TrigCanonical::angle_symbols() const {
+    std::vector<ex> out;
+    for (const auto& a : angles_) out.push_back(a.q);
+    return out;
+}
+
 std::size_t term_count(const ex& e) {
     if (e.is_zero()) return 0;
     return GiNaC::is_a<GiNaC::add>(e) ? e.nops() : 1;

@@ -31,6 +31,9 @@ public:
     GiNaC::matrix canonical(const GiNaC::matrix& m) const;
     GiNaC::matrix simplest(const GiNaC::matrix& m) const;
 
+    /// The angles (coordinates) this form works over.
+    std::vector<GiNaC::ex> angle_symbols() const;
+
 private:
     struct Angle {
         GiNaC::symbol q, s, c;
