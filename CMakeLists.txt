@@ -37,6 +37,7 @@ include(cmake/DeriveGenerate.cmake)
 
 add_subdirectory(derive)
 add_subdirectory(runtime)
+add_subdirectory(validation)
 if(DERIVE_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

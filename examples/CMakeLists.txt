@@ -5,3 +5,11 @@ target_link_libraries(paper_experiment PRIVATE derive_runtime CLI11::CLI11 deriv
 foreach(model furuta_paper furuta_full)
   derive_generate(TARGET paper_experiment MODEL ${PROJECT_SOURCE_DIR}/derive/models/${model}.toml)
 endforeach()
+
+if(DERIVE_HAVE_MUJOCO)
+  add_executable(model_comparison model_comparison/main.cpp)
+  target_link_libraries(model_comparison PRIVATE derive_runtime derive_validation CLI11::CLI11 derive_warnings)
+  foreach(model furuta_paper furuta_full)
+    derive_generate(TARGET model_comparison MODEL ${PROJECT_SOURCE_DIR}/derive/models/${model}.toml)
+  endforeach()
+endif()

@@ -63,3 +63,21 @@ TEST_CASE("--help works for every subcommand") {
         CHECK(r.out.find("Usage") != std::string::npos);
     }
 }
+
+TEST_CASE("diff of the paper's model against the full model shows exactly the dropped terms") {
+    auto r = run(derive_binary() + " diff '" + model + "' '" + source_path("derive/models/furuta_full.toml") + "'");
+    CHECK(r.status == 1);
+    // K: the pendulum's rotation with the arm, ½ dθ0² (I1 sin²θ1 + Ia cos²θ1), nothing else.
+    CHECK(r.out.find("K   differs\n    furuta_paper - furuta_full = -dtheta0^2*I1*sin(theta1)^2/2 - dtheta0^2*Ia*cos(theta1)^2/2\n"
+                     "    only in furuta_full: dtheta0^2*I1*sin(theta1)^2/2\n    only in furuta_full: dtheta0^2*Ia*cos(theta1)^2/2\n") !=
+          std::string::npos);
+    CHECK(r.out.find("M   differs\n    furuta_paper - furuta_full = [[-I1*sin(theta1)^2 - Ia*cos(theta1)^2, 0], [0, 0]]\n") !=
+          std::string::npos);
+    CHECK(r.out.find("U   differs\n    differs by a constant only") != std::string::npos);
+    CHECK(r.out.find("G   match") != std::string::npos);
+    auto same = run(derive_binary() + " diff '" + model + "' '" + source_path("tests/data/furuta_paper_reordered.toml") + "'");
+    CHECK(same.status == 0);
+    CHECK(same.out.find("7 match, 0 differ") != std::string::npos);
+    auto json = run(derive_binary() + " diff --json '" + model + "' '" + source_path("derive/models/furuta_full.toml") + "'");
+    CHECK(json.out.rfind("{\"model_a\": \"furuta_paper\", \"model_b\": \"furuta_full\", \"quantities\": [", 0) == 0);
+}
