@@ -81,3 +81,17 @@ TEST_CASE("diff of the paper's model against the full model shows exactly the dr
     auto json = run(derive_binary() + " diff --json '" + model + "' '" + source_path("derive/models/furuta_full.toml") + "'");
     CHECK(json.out.rfind("{\"model_a\": \"furuta_paper\", \"model_b\": \"furuta_full\", \"quantities\": [", 0) == 0);
 }
+
+TEST_CASE("reports are byte-identical from process to process") {
+    // GiNaC's term order changes with each process; every report must not.
+    const std::string full = source_path("derive/models/furuta_full.toml");
+    for (const std::string& args : {" check '" + model + "' '" + paper + "'", " check --json '" + model + "' '" + paper + "'",
+                                    " diff '" + model + "' '" + full + "'", " equations --format latex '" + full + "'",
+                                    " equations --paper '" + paper + "' '" + model + "'"}) {
+        std::string first = run(derive_binary() + args, " 2>/dev/null").out;
+        for (int k = 0; k < 6; ++k) {
+            INFO("derive", args, " run ", k);
+            CHECK(run(derive_binary() + args, " 2>/dev/null").out == first);
+        }
+    }
+}

@@ -38,10 +38,6 @@ furuta_full::Params<double> full_params() {
 
 double rel(double a, double b, double scale) { return std::fabs(a - b) / scale; }
 
-struct Compared {
-    double error = 0;  // max |a − b| / (1 + |b|) over samples and states
-};
-
 template <class Traj>
 double max_difference(const Trajectory& a, const Traj& b) {
     REQUIRE(a.t.size() == b.t.size());
@@ -60,13 +56,13 @@ double max_difference(const validation::MujocoTrajectory& a, const validation::M
     return e;
 }
 
-Trajectory ours(Model& model, double t_end) {
+Trajectory ours(Model& model, double t_end, double rtol = 1e-12) {
     model.set_parameter("Ia", axial);
     auto tau = step_signal(0.2, 0.0, 0.5);
     SimulationOptions o;
     o.solver = Solver::arkode_erk;
-    o.rtol = 1e-12;
-    o.atol = 1e-14;
+    o.rtol = rtol;
+    o.atol = rtol * 1e-2;
     o.t_end = t_end;
     o.max_steps = 10000000;
     SimulationResult r = simulate(model, {0, 0, 0, 0}, {tau.get()}, o);
@@ -123,15 +119,7 @@ TEST_CASE("the paper experiment: the full model follows MuJoCo, the paper's mode
     // Ours: Dormand–Prince at rtol 1e-12; its error is bounded the same way, against rtol 1e-10.
     GeneratedModel<furuta_full_api> full;
     Trajectory full_tight = ours(full, t_end);
-    GeneratedModel<furuta_full_api> full_loose_model;
-    full_loose_model.set_parameter("Ia", axial);
-    auto tau = step_signal(0.2, 0.0, 0.5);
-    SimulationOptions loose;
-    loose.solver = Solver::arkode_erk;
-    loose.rtol = 1e-10;
-    loose.atol = 1e-12;
-    loose.max_steps = 10000000;
-    double our_error = max_difference(simulate(full_loose_model, {0, 0, 0, 0}, {tau.get()}, loose).trajectory, full_tight);
+    double our_error = max_difference(ours(full, t_end, 1e-10), full_tight);
 
     double tolerance = 10 * (mujoco_error + our_error);
     double full_vs_mujoco = max_difference(full_tight, mj_fine);

@@ -76,6 +76,12 @@ TEST_CASE("forced failures: step limit, NaN in the right-hand side, negative tol
     CHECK(rk4nan.status == 3);
     CHECK(rk4nan.out.find("rk4 stopped: non-finite right-hand side") != std::string::npos);
 
+    // Parameters that make M singular at run time: with no pendulum mass and inertia, M[1,1] = 0.
+    auto singular = run(exe + " --param m1=0 --param I1=0 --out '" + dir + "/singular.csv'");
+    CHECK(singular.status == 3);
+    CHECK(singular.out.find("non-finite right-hand side at t = 0") != std::string::npos);
+    CHECK(!exists(dir + "/singular.csv"));
+
     auto tol = run(exe + " --rtol -1");
     CHECK(tol.status == 2);
     CHECK(tol.out.find("tolerances must be positive") != std::string::npos);

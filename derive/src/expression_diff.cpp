@@ -116,8 +116,15 @@ TermDiff compare_terms(const TrigCanonical& trig, const matrix& a, const matrix&
                     first = false;
                 }
             }
-            for (const ex& t : merge_pythagorean(trig, best_a)) d.only_in_a.push_back(prefix(a, i, j) + format_expression(t));
-            for (const ex& t : merge_pythagorean(trig, best_b)) d.only_in_b.push_back(prefix(a, i, j) + format_expression(t));
+            // Sorted by text: GiNaC's own term order changes from process to process.
+            auto listed = [&](const std::vector<ex>& terms, std::vector<std::string>& out) {
+                std::vector<std::string> texts;
+                for (const ex& t : merge_pythagorean(trig, terms)) texts.push_back(format_expression(t));
+                std::sort(texts.begin(), texts.end());
+                for (const auto& t : texts) out.push_back(prefix(a, i, j) + t);
+            };
+            listed(best_a, d.only_in_a);
+            listed(best_b, d.only_in_b);
         }
     return d;
 }

@@ -12,16 +12,6 @@
 namespace derive_runtime {
 namespace {
 
-int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    return (*f)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
-}
-
-int jac_callback(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    return f->jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(J)) ? 0 : -1;
-}
-
 class ArkodeStepper final : public Stepper {
 public:
     ArkodeStepper(const RightHandSide& f, int nx, const SimulationOptions& o, bool implicit)
@@ -30,7 +20,7 @@ public:
         if (!y_) throw IntegrationError("ARKODE: out of memory");
         N_VConst(0.0, y_);
         if (implicit_) {
-            mem_ = ARKStepCreate(nullptr, rhs_callback, o.t0, y_, ctx_);
+            mem_ = ARKStepCreate(nullptr, sundials_rhs, o.t0, y_, ctx_);
             if (!mem_) throw IntegrationError("ARKStepCreate failed");
             check(ARKStepSetTableNum(mem_, ARKODE_TRBDF2_3_3_2, ARKODE_ERK_NONE), "ARKStepSetTableNum");
             check(ARKStepSStolerances(mem_, o.rtol, o.atol), "ARKStepSStolerances");
@@ -40,9 +30,9 @@ public:
             A_ = SUNDenseMatrix(nx, nx, ctx_);
             ls_ = SUNLinSol_Dense(y_, A_, ctx_);
             check(ARKStepSetLinearSolver(mem_, ls_, A_), "ARKStepSetLinearSolver");
-            check(ARKStepSetJacFn(mem_, jac_callback), "ARKStepSetJacFn");
+            check(ARKStepSetJacFn(mem_, sundials_jacobian), "ARKStepSetJacFn");
         } else {
-            mem_ = ERKStepCreate(rhs_callback, o.t0, y_, ctx_);
+            mem_ = ERKStepCreate(sundials_rhs, o.t0, y_, ctx_);
             if (!mem_) throw IntegrationError("ERKStepCreate failed");
             check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
             check(ERKStepSStolerances(mem_, o.rtol, o.atol), "ERKStepSStolerances");
@@ -65,10 +55,10 @@ public:
     void restart(double t, const double* x, double stop) override {
         for (int i = 0; i < nx_; ++i) NV_Ith_S(y_, i) = x[i];
         if (implicit_) {
-            check(ARKStepReInit(mem_, nullptr, rhs_callback, t, y_), "ARKStepReInit");
+            check(ARKStepReInit(mem_, nullptr, sundials_rhs, t, y_), "ARKStepReInit");
             check(ARKStepSetStopTime(mem_, stop), "ARKStepSetStopTime");
         } else {
-            check(ERKStepReInit(mem_, rhs_callback, t, y_), "ERKStepReInit");
+            check(ERKStepReInit(mem_, sundials_rhs, t, y_), "ERKStepReInit");
             check(ERKStepSetStopTime(mem_, stop), "ERKStepSetStopTime");
         }
     }

@@ -12,17 +12,6 @@
 namespace derive_runtime {
 namespace {
 
-int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    return (*f)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
-}
-
-int jac_callback(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    // SUNDenseMatrix stores column-major with leading dimension = rows: the generated layout.
-    return f->jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(J)) ? 0 : -1;
-}
-
 class CvodeStepper final : public Stepper {
 public:
     CvodeStepper(const RightHandSide& f, int nx, const SimulationOptions& o, bool bdf) : f_(f), nx_(nx) {
@@ -30,7 +19,7 @@ public:
         mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_);
         if (!y_ || !mem_) throw IntegrationError("CVODE: out of memory");
         N_VConst(0.0, y_);
-        check(CVodeInit(mem_, rhs_callback, o.t0, y_), "CVodeInit");
+        check(CVodeInit(mem_, sundials_rhs, o.t0, y_), "CVodeInit");
         check(CVodeSStolerances(mem_, o.rtol, o.atol), "CVodeSStolerances");
         check(CVodeSetUserData(mem_, const_cast<RightHandSide*>(&f_)), "CVodeSetUserData");
         check(CVodeSetMaxNumSteps(mem_, o.max_steps), "CVodeSetMaxNumSteps");
@@ -39,7 +28,7 @@ public:
             A_ = SUNDenseMatrix(nx, nx, ctx_);
             ls_ = SUNLinSol_Dense(y_, A_, ctx_);
             check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
-            check(CVodeSetJacFn(mem_, jac_callback), "CVodeSetJacFn");
+            check(CVodeSetJacFn(mem_, sundials_jacobian), "CVodeSetJacFn");
         } else {
             nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
             check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");

@@ -46,6 +46,17 @@ std::vector<std::string> solver_names() {
     return out;
 }
 
+int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+    const auto* f = static_cast<const RightHandSide*>(data);
+    return (*f)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
+}
+
+int sundials_jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
+    const auto* f = static_cast<const RightHandSide*>(data);
+    // SUNDenseMatrix stores column-major with leading dimension = rows: the generated layout.
+    return f->jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(J)) ? 0 : -1;
+}
+
 bool RightHandSide::operator()(double t, const double* x, double* dx) const {
     evaluate(t, x, dx);
     return finite(t, x, dx, "right-hand side");

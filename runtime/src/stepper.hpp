@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
 #include "derive_runtime/simulate.hpp"
 
 namespace derive_runtime {
@@ -33,6 +36,11 @@ struct RightHandSide {
     bool finite(double t, const double* x, const double* dx, const char* what) const;
     bool jacobian(double t, const double* x, double* A) const;
 };
+
+/// The right-hand side and dense Jacobian callbacks, shared by CVODE and ARKODE (their
+/// callback types have the same signature). `data` is the RightHandSide.
+int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data);
+int sundials_jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector);
 
 class Stepper {
 public:
