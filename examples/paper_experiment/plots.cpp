@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -27,6 +28,22 @@ void write(const std::string& path, const std::string& text) {
 double pendulum_energy(const Model& model, double theta1, double dtheta1) {
     double x[4] = {0, theta1, 0, dtheta1};
     return model.kinetic_energy(x) + model.potential_energy(x);
+}
+
+// Tick marks at multiples of π/denominator, labelled as people write them: -2π, -π, 0, π/2, π.
+std::string pi_tics(double lo, double hi, int denominator) {
+    std::string out = "set format x '%g'\nset xtics (";
+    bool first = true;
+    for (long k = static_cast<long>(std::ceil(lo / pi * denominator - 1e-9)); k * pi / denominator <= hi + 1e-9; ++k) {
+        long g = std::gcd(std::labs(k), static_cast<long>(denominator)), num = k / (g ? g : 1), den = denominator / (g ? g : 1);
+        std::string label = k == 0 ? "0" : (num == -1 ? "-" : num == 1 ? "" : std::to_string(num)) + "{/Symbol p}" +
+                                               (den == 1 ? "" : "/" + std::to_string(den));
+        char at[32];
+        std::snprintf(at, sizeof at, "%.17g", k * pi / denominator);
+        out += std::string(first ? "" : ", ") + "\"" + label + "\" " + at;
+        first = false;
+    }
+    return out + ")\n";
 }
 
 double wrap(double angle) {
@@ -119,7 +136,7 @@ void write_paper_figures(const std::string& dir, const Model& model, const Traje
     time_plot("fig15_dtheta0.png", "Fig. 15", "arm rate d{/Symbol q}_0/dt", "rad/s", 4);
 
     gp << "set output 'fig20_potential_energy.png'\nset title 'Fig. 20: potential energy of the pendulum U({/Symbol q}_1) — maxima upright, minima hanging'\n"
-       << "set xlabel '{/Symbol q}_1 [rad]'\nset ylabel 'U [J]'\nset xtics pi\nset format x '%.0P{/Symbol p}'\n"
+       << "set xlabel '{/Symbol q}_1 [rad]'\nset ylabel 'U [J]'\n" << pi_tics(lo, hi, 1)
        << "plot 'potential.dat' with lines ls 1 title 'U({/Symbol q}_1)', "
        << "'equilibria_unstable.dat' using 1:(" << e_max << ") with points pt 7 ps 1.6 lc rgb '#c0392b' title 'unstable (upright)', "
        << "'equilibria_stable.dat' using 1:(" << e_min << ") with points pt 7 ps 1.6 lc rgb '#27ae60' title 'stable (hanging)'\n";
@@ -128,7 +145,7 @@ void write_paper_figures(const std::string& dir, const Model& model, const Traje
     gp << "set format x '%g'\nset format y '%g'\nset table 'contours.dat'\nunset surface\nset contour base\nset cntrparam levels discrete " << levels << "\n"
        << "splot 'energy_grid.dat' using 1:2:3 with lines notitle\nunset table\n"
        << "set table 'contours_wrapped.dat'\nsplot 'energy_grid_wrapped.dat' using 1:2:3 with lines notitle\nunset table\n"
-       << "unset contour\nset surface\nset format x '%.0P{/Symbol p}'\n";
+       << "unset contour\nset surface\n" << pi_tics(lo, hi, 1);
     gp << "set output 'fig21_phase_portrait.png'\nset title 'Fig. 21: phase space of the pendulum in R^2 (energy levels, trajectory)'\n"
        << "set xlabel '{/Symbol q}_1 [rad]'\nset ylabel 'd{/Symbol q}_1/dt [rad/s]'\nset key bottom right box opaque\n"
        << "plot 'contours.dat' using 1:2 with lines lc rgb '#aaaaaa' title 'energy levels', "
@@ -137,7 +154,7 @@ void write_paper_figures(const std::string& dir, const Model& model, const Traje
        << "'equilibria_stable.dat' with points pt 7 ps 1.6 lc rgb '#27ae60' title 'stable (hanging)'\n";
     gp << "set output 'fig21_phase_cylinder_wrapped.png'\n"
        << "set title 'Phase space S^1 x R: {/Symbol q}_1 wrapped to (-{/Symbol p}, {/Symbol p}] (left and right edges are one line)'\n"
-       << "set xrange [-pi:pi]\nset xtics pi/2\nset format x '%.1P{/Symbol p}'\n"
+       << "set xrange [-pi:pi]\n" << pi_tics(-pi, pi, 2)
        << "plot 'contours_wrapped.dat' using 1:2 with lines lc rgb '#aaaaaa' title 'energy levels', "
        << "'trajectory_wrapped.dat' using 1:2 with lines ls 1 title 'trajectory', "
        << "'equilibria_unstable.dat' using (0):2 with points pt 7 ps 1.6 lc rgb '#c0392b' title 'unstable (upright)', "
