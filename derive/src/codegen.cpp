@@ -99,13 +99,13 @@ public:
             after_ += count_operations(a.value);
             line("const T " + a.name.get_name() + " = " + cpp(a.value) + ";");
         }
-        for (std::size_t i = 0; i < early.size(); ++i) assign_counted(early[i].lvalue, r.outputs[i]);
+        for (std::size_t i = 0; i < early.size(); ++i) assign(early[i].lvalue, r.outputs[i]);
         statements(middle);
         for (const auto& a : late_temps) {
             after_ += count_operations(a.value);
             line("const T " + a.name.get_name() + " = " + cpp(a.value) + ";");
         }
-        for (std::size_t i = 0; i < late.size(); ++i) assign_counted(late[i].lvalue, r.outputs[early.size() + i]);
+        for (std::size_t i = 0; i < late.size(); ++i) assign(late[i].lvalue, r.outputs[early.size() + i]);
     }
 
     /// Straight-line statements that need no CSE (solves over already computed locals).
@@ -133,7 +133,6 @@ private:
         after_ += count_operations(value);
         line(lvalue + " = " + cpp(value) + ";");
     }
-    void assign_counted(const std::string& lvalue, const ex& value) { assign(lvalue, value); }
 
     bool cse_;
     int blocks_ = 0;
