@@ -56,7 +56,7 @@ inline T* parameter(Params<T>& p, int i) noexcept {
     }
 }
 
-/// Mass matrix M(q) [nq × nq], symmetric positive definite (eq. 35).
+/// Mass matrix M(q) [nq × nq], symmetric positive definite.
 template <class T>
 inline void mass_matrix(const Params<T>& p, const T* q, T* M) noexcept {
     using std::sin;

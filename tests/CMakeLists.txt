@@ -34,12 +34,14 @@ derive_generate(TARGET test_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/mo
 derive_generate(TARGET test_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/models/furuta_paper.toml
                 NAMESPACE furuta_paper_ldlt OPTIONS --solve ldlt)
 derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml)
+derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/slider.toml)
 derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml
                 NAMESPACE cart_double_pendulum_ldlt OPTIONS --solve ldlt)
 
 # The generated headers compile clean under strict warnings, with g++ and with clang++.
 set(strict_flags -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Werror
-    -I${PROJECT_SOURCE_DIR}/generated -I${CMAKE_CURRENT_SOURCE_DIR})
+    -I${PROJECT_SOURCE_DIR}/generated -I${CMAKE_CURRENT_SOURCE_DIR}
+    -I${CMAKE_CURRENT_BINARY_DIR}/derive_generated/test_generated_code)  # test models, made by test_generated_code
 add_test(NAME "generated headers compile clean with g++" COMMAND g++ ${strict_flags} ${CMAKE_CURRENT_SOURCE_DIR}/generated_warnings.cpp)
 find_program(CLANGXX clang++)
 if(CLANGXX)

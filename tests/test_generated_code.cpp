@@ -14,6 +14,7 @@
 #include "furuta_paper_ldlt.hpp"
 #include "furuta_paper_nocse.hpp"
 #include "derive_runtime/generated_api.hpp"
+#include "slider.hpp"
 #include "mechanics.hpp"
 #include "model_file.hpp"
 #include "test_support.hpp"
@@ -23,6 +24,7 @@ DERIVE_API(furuta_paper_nocse);
 DERIVE_API(furuta_paper_ldlt);
 DERIVE_API(cart_double_pendulum);
 DERIVE_API(cart_double_pendulum_ldlt);
+DERIVE_API(slider);
 
 using derive::Mechanics;
 using derive::Model;
@@ -251,10 +253,14 @@ TEST_CASE("generated three-coordinate model agrees with GiNaC (closed form and L
     check_against_ginac<cart_double_pendulum_api>("tests/data/cart_double_pendulum.toml");
     check_against_ginac<cart_double_pendulum_ldlt_api>("tests/data/cart_double_pendulum.toml");
 }
+TEST_CASE("generated one-coordinate model agrees with GiNaC") {
+    check_against_ginac<slider_api>("tests/data/slider.toml");
+}
 TEST_CASE("physics of the generated code: SPD M, dM/dt = C + C', Jacobians, AD, float") {
     check_physics<furuta_paper_api>();
     check_physics<furuta_paper_ldlt_api>();
     check_physics<cart_double_pendulum_api>();
+    check_physics<slider_api>();
 }
 TEST_CASE("code emitted with and without CSE gives the same numbers") {
     check_same_numbers<furuta_paper_api, furuta_paper_nocse_api>();

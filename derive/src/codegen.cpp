@@ -1,6 +1,7 @@
 // Assembles the generated header from CSE'd statement blocks, one function at a time.
 #include "codegen.hpp"
 
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -69,17 +70,9 @@ public:
         for (const ex& v : values) before_ += count_operations(v);
         std::set<ex, GiNaC::ex_is_less> defined_late;
         for (const auto& s : middle) defined_late.insert(s.first);
-        auto statements = [&](const std::vector<Statement>& ss) {
-            for (const auto& s : ss) {
-                OpCount c = count_operations(s.second);
-                before_ += c;
-                after_ += c;
-                line("const T " + s.first.get_name() + " = " + cpp(s.second) + ";");
-            }
-        };
         if (!cse_) {
             for (std::size_t i = 0; i < early.size(); ++i) assign(early[i].lvalue, values[i]);
-            statements(middle);
+            plain(middle);
             for (std::size_t i = 0; i < late.size(); ++i) assign(late[i].lvalue, values[early.size() + i]);
             return;
         }
@@ -96,25 +89,20 @@ public:
                 defined_late.insert(a.name);
                 continue;
             }
-            after_ += count_operations(a.value);
-            line("const T " + a.name.get_name() + " = " + cpp(a.value) + ";");
+            assign("const T " + a.name.get_name(), a.value);
         }
         for (std::size_t i = 0; i < early.size(); ++i) assign(early[i].lvalue, r.outputs[i]);
-        statements(middle);
-        for (const auto& a : late_temps) {
-            after_ += count_operations(a.value);
-            line("const T " + a.name.get_name() + " = " + cpp(a.value) + ";");
-        }
+        plain(middle);
+        for (const auto& a : late_temps) assign("const T " + a.name.get_name(), a.value);
         for (std::size_t i = 0; i < late.size(); ++i) assign(late[i].lvalue, r.outputs[early.size() + i]);
     }
 
-    /// Straight-line statements that need no CSE (solves over already computed locals).
+    /// Straight-line statements that need no CSE (solves over already computed locals); they
+    /// count the same with and without optimization.
     void plain(const std::vector<Statement>& statements) {
         for (const auto& s : statements) {
-            OpCount c = count_operations(s.second);
-            before_ += c;
-            after_ += c;
-            line("const T " + s.first.get_name() + " = " + cpp(s.second) + ";");
+            before_ += count_operations(s.second);
+            assign("const T " + s.first.get_name(), s.second);
         }
     }
 
@@ -167,13 +155,15 @@ public:
     }
 
 private:
-    // The b of M ddq = b: Q − (C q̇ + G).
-    std::vector<Target> mass_and_bias_targets(const CodeNames& names) {
+    // The b of M ddq = b: Q − (C q̇ + G). The linear-solve recipe's m_i_j symbols are matched
+    // by name with the locals emitted here.
+    std::vector<Target> mass_and_bias_targets(const CodeNames& names, bool with_bias = true) {
         std::vector<Target> t;
         for (unsigned i = 0; i < n_; ++i)
             for (unsigned j = i; j < n_; ++j)
                 t.push_back({"const T m_" + std::to_string(i) + "_" + std::to_string(j), names(mech_.M(i, j))});
-        for (unsigned i = 0; i < n_; ++i) t.push_back({"const T b_" + std::to_string(i), names(mech_.Q(i, 0) - mech_.h(i, 0))});
+        if (with_bias)
+            for (unsigned i = 0; i < n_; ++i) t.push_back({"const T b_" + std::to_string(i), names(mech_.Q(i, 0) - mech_.h(i, 0))});
         return t;
     }
 
@@ -183,17 +173,24 @@ private:
         return b;
     }
 
-    // The recipe's m_i_j symbols are matched by name with the locals emitted above.
+    // True if the body reads the array or struct `name` (q[, p.): "dq[0]" does not read q.
+    static bool reads(const std::string& text, const std::string& name) {
+        const std::string access = name + (name == "p" ? "." : "[");
+        for (std::size_t at = text.find(access); at != std::string::npos; at = text.find(access, at + 1)) {
+            char before = at == 0 ? ' ' : text[at - 1];
+            if (!std::isalnum(static_cast<unsigned char>(before)) && before != '_' && before != '.') return true;
+        }
+        return false;
+    }
+
     void finish(std::ostringstream& out, const std::string& signature, const std::string& doc, Body& body,
                 const std::vector<std::string>& params) {
         std::string text = body.text();
         out << doc << "template <class T>\ninline " << signature << " noexcept {\n";
         for (const char* f : {"sin", "cos", "tan", "sqrt", "pow", "exp", "log", "abs"})
             if (text.find(std::string(f) + "(") != std::string::npos) out << "    using std::" << f << ";\n";
-        for (const auto& p : params) {
-            bool used = p == "p" ? text.find("p.") != std::string::npos : text.find(p + "[") != std::string::npos;
-            if (!used) out << "    static_cast<void>(" << p << ");\n";
-        }
+        for (const auto& p : params)
+            if (!reads(text, p)) out << "    static_cast<void>(" << p << ");\n";
         out << text << "}\n\n";
         std::string name = signature.substr(signature.find(' ') + 1);
         stats_.push_back({name.substr(0, name.find('(')), body.before(), body.after()});
@@ -244,35 +241,33 @@ private:
         out << "        default: return nullptr;\n    }\n}\n\n";
     }
 
-    void mass_matrix(std::ostringstream& out) {
-        CodeNames names(model_, false);
-        Body body(options_.cse);
+    // One target per entry, written to array[i + j*rows]: column-major.
+    static std::vector<Target> column_major_targets(const std::string& array, const matrix& m, const CodeNames& names) {
         std::vector<Target> t;
-        for (unsigned j = 0; j < n_; ++j)
-            for (unsigned i = 0; i < n_; ++i) t.push_back({"M[" + std::to_string(i + j * n_) + "]", names(mech_.M(i, j))});
-        body.block(t);
+        for (unsigned j = 0; j < m.cols(); ++j)
+            for (unsigned i = 0; i < m.rows(); ++i)
+                t.push_back({array + "[" + std::to_string(i + j * m.rows()) + "]", names(m(i, j))});
+        return t;
+    }
+
+    void mass_matrix(std::ostringstream& out) {
+        Body body(options_.cse);
+        body.block(column_major_targets("M", mech_.M, CodeNames(model_, false)));
         finish(out, "void mass_matrix(const Params<T>& p, const T* q, T* M)",
-               "/// Mass matrix M(q) [nq × nq], symmetric positive definite (eq. 35).\n", body, {"p", "q"});
+               "/// Mass matrix M(q) [nq × nq], symmetric positive definite.\n", body, {"p", "q"});
     }
 
     void coriolis_matrix(std::ostringstream& out) {
-        CodeNames names(model_, false);
         Body body(options_.cse);
-        std::vector<Target> t;
-        for (unsigned j = 0; j < n_; ++j)
-            for (unsigned i = 0; i < n_; ++i) t.push_back({"C[" + std::to_string(i + j * n_) + "]", names(mech_.C(i, j))});
-        body.block(t);
+        body.block(column_major_targets("C", mech_.C, CodeNames(model_, false)));
         finish(out, "void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C)",
                "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n", body,
                {"p", "q", "dq"});
     }
 
     void gravity(std::ostringstream& out) {
-        CodeNames names(model_, false);
         Body body(options_.cse);
-        std::vector<Target> t;
-        for (unsigned i = 0; i < n_; ++i) t.push_back({"G[" + std::to_string(i) + "]", names(mech_.G(i, 0))});
-        body.block(t);
+        body.block(column_major_targets("G", mech_.G, CodeNames(model_, false)));
         finish(out, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n", body, {"p", "q"});
     }
 
@@ -333,15 +328,14 @@ private:
         CodeNames names(model_, true);
         Body body(options_.cse);
         LinearSolveRecipe solve(n_, options_.solve);
-        std::vector<Statement> middle = solve.factor();
         auto x = solve.solve(b_symbols(), "x");
-        middle.insert(middle.end(), x.begin(), x.end());
 
-        std::vector<ex> ddq;  // the solution locals x_i, as the late targets refer to them
-        for (unsigned i = 0; i < n_; ++i) ddq.push_back(symbol("x_" + std::to_string(i)));
+        // The late targets refer to ddq through the solve's own x_i symbols (found by name: the
+        // LDLᵀ recipe defines them in backward order).
+        GiNaC::exmap to_solution;
         for (const auto& s : x)
             for (unsigned i = 0; i < n_; ++i)
-                if (s.first.get_name() == "x_" + std::to_string(i)) ddq[i] = s.first;
+                if (s.first.get_name() == "x_" + std::to_string(i)) to_solution[model_.coordinates[i].ddq] = s.first;
 
         matrix b(n_, 1);
         for (unsigned i = 0; i < n_; ++i) b(i, 0) = mech_.Q(i, 0) - mech_.h(i, 0);
@@ -370,16 +364,18 @@ private:
             columns.push_back(w);
         }
         // The late targets: every nonzero right-hand side entry, with ddq replaced by x_i.
-        GiNaC::exmap to_solution;
-        for (unsigned i = 0; i < n_; ++i) to_solution[model_.coordinates[i].ddq] = ddq[i];
         std::vector<Target> late;
+        bool needs_ddq = false;  // only through (∂M/∂q) ddq: with a constant M, no solve for ddq
         for (auto& col : columns)
             for (unsigned i = 0; i < n_; ++i) {
                 col.rhs[i] = GiNaC::expand(col.rhs[i]);
-                if (!col.rhs[i].is_zero())
-                    late.push_back({"const T " + col.tag + "_" + std::to_string(i), names(col.rhs[i].subs(to_solution))});
+                if (col.rhs[i].is_zero()) continue;
+                for (const auto& c : model_.coordinates) needs_ddq = needs_ddq || col.rhs[i].has(c.ddq);
+                late.push_back({"const T " + col.tag + "_" + std::to_string(i), names(col.rhs[i].subs(to_solution))});
             }
-        body.block(mass_and_bias_targets(names), middle, late);
+        std::vector<Statement> middle = solve.factor();
+        if (needs_ddq) middle.insert(middle.end(), x.begin(), x.end());
+        body.block(mass_and_bias_targets(names, needs_ddq), middle, late);
 
         const unsigned nx = 2 * n_;
         body.line("for (int i = 0; i < nx * nx; ++i) A[i] = T(0);");
@@ -395,7 +391,7 @@ private:
             if (!any) continue;
             body.plain(solve.solve(rhs, "y" + col.tag));
             for (unsigned i = 0; i < n_; ++i) {
-                unsigned index = col.in_B ? (n_ + i) + col.a_column * nx : (n_ + i) + col.a_column * nx;
+                unsigned index = (n_ + i) + col.a_column * nx;  // rows nq.. of A or B, both nx rows
                 body.line(std::string(col.in_B ? "B[" : "A[") + std::to_string(index) + "] = y" + col.tag + "_" + std::to_string(i) + ";");
             }
         }

@@ -85,15 +85,7 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     bool structure_ok = true;
     for (const auto& c : checks) structure_ok = structure_ok && c.passed;
     if (options.json) {
-        std::string json = to_json(diff);
-        // Structural checks ride along as one more member of the same object.
-        json.erase(json.find_last_of('}'));
-        json += ", \"structural_checks\": [";
-        for (std::size_t i = 0; i < checks.size(); ++i)
-            json += std::string(i ? ", " : "") + "{\"check\": " + json_string(checks[i].name) +
-                    ", \"passed\": " + (checks[i].passed ? "true" : "false") + ", \"detail\": " + json_string(checks[i].detail) + "}";
-        json += "]}\n";
-        std::cout << json;
+        std::cout << to_json(diff, &checks);
     } else {
         std::cout << to_text(diff) << "\nstructural checks of the derivation:\n";
         for (const auto& c : checks)

@@ -99,7 +99,7 @@ std::string json_list(const std::vector<std::string>& items) {
 }
 }  // namespace
 
-std::string to_json(const PaperDiff& diff) {
+std::string to_json(const PaperDiff& diff, const std::vector<CheckResult>* checks) {
     std::ostringstream s;
     s << "{\"model\": " << json_string(diff.model) << ", \"paper\": " << json_string(diff.paper) << ", \"equations\": [";
     for (std::size_t i = 0; i < diff.equations.size(); ++i) {
@@ -115,7 +115,15 @@ std::string to_json(const PaperDiff& diff) {
     for (std::size_t i = 0; i < diff.not_checked.size(); ++i)
         s << (i ? ", " : "") << "{\"number\": " << json_string(diff.not_checked[i].number)
           << ", \"reason\": " << json_string(diff.not_checked[i].reason) << "}";
-    s << "]}\n";
+    s << "]";
+    if (checks) {
+        s << ", \"structural_checks\": [";
+        for (std::size_t i = 0; i < checks->size(); ++i)
+            s << (i ? ", " : "") << "{\"check\": " << json_string((*checks)[i].name)
+              << ", \"passed\": " << ((*checks)[i].passed ? "true" : "false") << ", \"detail\": " << json_string((*checks)[i].detail) << "}";
+        s << "]";
+    }
+    s << "}\n";
     return s.str();
 }
 

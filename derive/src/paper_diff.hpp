@@ -7,6 +7,7 @@
 #include "expression_diff.hpp"
 #include "mechanics.hpp"
 #include "paper.hpp"
+#include "structural_checks.hpp"
 
 namespace derive {
 
@@ -33,7 +34,8 @@ struct PaperDiff {
 /// the detail then says whether it keeps Ṁ − 2C skew-symmetric.
 PaperDiff diff_against_paper(const Model& model, const Mechanics& mech, const Paper& paper);
 
-std::string to_json(const PaperDiff& diff);
+/// With `checks`, the object also carries "structural_checks": [{"check", "passed", "detail"}].
+std::string to_json(const PaperDiff& diff, const std::vector<CheckResult>* checks = nullptr);
 std::string to_text(const PaperDiff& diff);
 
 /// JSON string literal with escapes.

@@ -106,8 +106,7 @@ private:
             ERKStepGetCurrentTime(mem_, &at.t);
             ERKStepGetCurrentStep(mem_, &at.h);
         }
-        if (!f_.error.empty()) throw IntegrationError(std::string(call) + " stopped: " + f_.error);
-        check_flag(flag, call, implicit_ ? ARKStepGetReturnFlagName : ERKStepGetReturnFlagName, at);
+        check_flag(flag, call, implicit_ ? ARKStepGetReturnFlagName : ERKStepGetReturnFlagName, at, f_.error);
     }
 
     sundials::Context ctx_;

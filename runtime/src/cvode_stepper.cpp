@@ -76,8 +76,7 @@ private:
         SolverState at;
         CVodeGetCurrentTime(mem_, &at.t);
         CVodeGetCurrentStep(mem_, &at.h);
-        if (!f_.error.empty()) throw IntegrationError(std::string(call) + " stopped: " + f_.error);
-        check_flag(flag, call, CVodeGetReturnFlagName, at);
+        check_flag(flag, call, CVodeGetReturnFlagName, at, f_.error);
     }
 
     sundials::Context ctx_;

@@ -20,9 +20,12 @@ struct SolverState {
 };
 
 /// Throws IntegrationError if `flag` is negative. `flag_name` is the solver's
-/// *GetReturnFlagName (it returns a malloc'ed string, freed here).
-inline void check_flag(int flag, const char* call, char* (*flag_name)(long), const SolverState& at) {
+/// *GetReturnFlagName (it returns a malloc'ed string, freed here). When the failure came from
+/// our right-hand side (`rhs_error` set), that reason is the message: the flag adds nothing.
+inline void check_flag(int flag, const char* call, char* (*flag_name)(long), const SolverState& at,
+                       const std::string& rhs_error) {
     if (flag >= 0) return;
+    if (!rhs_error.empty()) throw IntegrationError(std::string(call) + " stopped: " + rhs_error);
     char* name = flag_name(flag);
     char where[96];
     std::snprintf(where, sizeof where, " at t = %.9g s, step size h = %.3g s", at.t, at.h);

@@ -26,11 +26,11 @@ public:
         long done = f_.model->rk4_steps(t_, h, n, *f_.inputs, f_.segment_end, x_.data());
         steps_ += done;
         if (done < n) {
-            // Say which evaluation went non-finite: repeat the failing step's first stage.
+            // Name the evaluation that went non-finite: the failing step's first stage if it was
+            // that one (it sets the error), otherwise a later stage.
             double t = t_ + static_cast<double>(done) * h;
             std::vector<double> dx(static_cast<std::size_t>(nx_));
-            f_(t, x_.data(), dx.data());
-            if (f_.error.empty()) f_.finite(t, x_.data(), std::vector<double>(static_cast<std::size_t>(nx_), NAN).data(), "state after an RK4 step");
+            if (f_(t, x_.data(), dx.data())) f_.error = "non-finite state from a later stage of the step";
             fail(t);
         }
         t_ = tout;

@@ -157,7 +157,7 @@ SimulationResult simulate(const Model& model, const std::vector<double>& x0, con
                 record(outputs[next_output], x);
                 ++next_output;
             }
-            if (t < segment_end && (result.trajectory.t.back() < segment_end)) stepper->advance(segment_end, x.data());
+            if (result.trajectory.t.back() < segment_end) stepper->advance(segment_end, x.data());
             t = segment_end;
         }
     } catch (const IntegrationError& e) {
