@@ -13,6 +13,4 @@ derive_generate(TARGET bench_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/m
                 NAMESPACE furuta_paper_ldlt OPTIONS --solve ldlt)
 add_dependencies(bench_generated_code derive)
 
-add_executable(bench_runtime bench_runtime.cpp)
-target_link_libraries(bench_runtime PRIVATE derive_runtime derive_warnings)
-target_include_directories(bench_runtime PRIVATE ${PROJECT_SOURCE_DIR}/generated)
+include(runtime.cmake)

@@ -53,6 +53,15 @@ int main(int argc, char** argv) {
     generate->add_option("--solve", gen.solve, "How forward dynamics solves M ddq = b: auto (closed form for nq <= 3), closed, ldlt")
         ->check(CLI::IsMember({"auto", "closed", "ldlt"}));
     generate->add_option("--namespace", gen.name_space, "Namespace and header name instead of the model's name");
+    generate->add_option("--formulation", gen.formulation,
+                         "lagrange (symbolic M, C, G), recursive (unrolled RNEA/CRBA, tree-form models) or auto (by operation count)")
+        ->check(CLI::IsMember({"auto", "lagrange", "recursive"}));
+
+    ImportOptions imp;
+    CLI::App* import_cmd = app.add_subcommand("import", "Write a tree-form model file from a URDF robot description");
+    import_cmd->add_option("URDF", imp.urdf, "Robot description (URDF)")->required();
+    import_cmd->add_option("-o,--output", imp.output, "Model file to write (TOML)")->required();
+    import_cmd->add_option("--name", imp.name, "Model name instead of the robot's name");
 
     try {
         app.parse(argc, argv);
@@ -68,6 +77,7 @@ int main(int argc, char** argv) {
         if (*check_cmd) return run_check(common, check);
         if (*generate) return run_generate(common, gen);
         if (*diff_cmd) return run_diff(common, diff);
+        if (*import_cmd) return run_import(common, imp);
     } catch (const InputError& e) {
         std::cerr << e.what() << "\n";
     } catch (const OutputError& e) {

@@ -35,8 +35,15 @@ struct GenerateCommandOptions {
     bool stats = false, no_cse = false;
     std::string solve = "auto";  // auto, closed, ldlt
     std::string name_space;      // empty: the model's name
+    std::string formulation = "auto";  // auto, lagrange, recursive
 };
 /// Writes <output_dir>/<model name>.hpp (atomically); --stats prints operation counts.
 int run_generate(const CommonOptions& common, const GenerateCommandOptions& options);
+
+struct ImportOptions {
+    std::string urdf, output, name;
+};
+/// `derive import ROBOT.urdf -o MODEL.toml [--name NAME]`: writes the tree-form model file.
+int run_import(const CommonOptions& common, const ImportOptions& options);
 
 }  // namespace derive

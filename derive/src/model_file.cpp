@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "toml_access.hpp"
+#include "urdf_import.hpp"
 
 namespace derive {
 namespace {
@@ -363,6 +364,7 @@ Model load_model_text(const std::string& text, const std::string& display_path) 
 }
 
 Model load_model_file(const std::string& path) {
+    if (is_urdf_path(path)) return load_model_text(import_urdf_file(path).model_toml, path);
     return load_model_text(read_input_file(path, max_model_file_bytes), path);
 }
 

@@ -1,0 +1,1 @@
+# Tests of use from other projects: install, find_package, subprojects, Python, reports.

@@ -1,0 +1,1 @@
+# Tests of URDF input: the importer, bad URDF files, real robots against MuJoCo.
