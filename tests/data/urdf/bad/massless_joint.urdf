@@ -1,0 +1,9 @@
+<!-- expect: 5:3: error: joint 'j1' moves no mass (link 'arm' and the links beyond it have no <inertial>): the mass matrix would be singular -->
+<robot name="r">
+  <link name="base"/>
+  <link name="arm"/>
+  <joint name="j1" type="continuous">
+    <parent link="base"/>
+    <child link="arm"/>
+  </joint>
+</robot>
