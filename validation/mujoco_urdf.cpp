@@ -103,9 +103,8 @@ void to_principal_axes(TiXmlElement* inertial) {
     for (const char* off : {"ixy", "ixz", "iyz"}) inertia->SetAttribute(off, "0");
 }
 
-}  // namespace
-
-std::string urdf_for_mujoco(const std::string& urdf_text) {
+/// Parses the URDF and removes its links' geometry; `principal` also restates the inertias.
+std::string rewrite(const std::string& urdf_text, bool for_mujoco) {
     TiXmlDocument doc;
     doc.Parse(urdf_text.c_str());
     if (doc.Error()) throw std::runtime_error(std::string("the URDF is not XML: ") + doc.ErrorDesc());
@@ -114,7 +113,12 @@ std::string urdf_for_mujoco(const std::string& urdf_text) {
     for (TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
         for (const char* tag : {"visual", "collision"})
             while (TiXmlElement* e = link->FirstChildElement(tag)) link->RemoveChild(e);
-        if (TiXmlElement* inertial = link->FirstChildElement("inertial")) to_principal_axes(inertial);
+        if (TiXmlElement* inertial = link->FirstChildElement("inertial"); inertial && for_mujoco) to_principal_axes(inertial);
+    }
+    if (!for_mujoco) {
+        TiXmlPrinter printer;
+        doc.Accept(&printer);
+        return printer.CStr();
     }
     // fusestatic (MuJoCo's URDF default) folds fixed-joint links into their parents, exactly.
     TiXmlElement mujoco("mujoco"), compiler("compiler");
@@ -130,6 +134,12 @@ std::string urdf_for_mujoco(const std::string& urdf_text) {
     doc.Accept(&printer);
     return printer.CStr();
 }
+
+}  // namespace
+
+std::string urdf_without_geometry(const std::string& urdf_text) { return rewrite(urdf_text, false); }
+
+std::string urdf_for_mujoco(const std::string& urdf_text) { return rewrite(urdf_text, true); }
 
 struct MujocoUrdf::Impl {
     mjModel* model = nullptr;

@@ -7,6 +7,10 @@
 
 namespace validation {
 
+/// The URDF text with every <visual> and <collision> element of its links removed, and
+/// nothing else changed (for engines that would open the meshes).
+std::string urdf_without_geometry(const std::string& urdf_text);
+
 /// The URDF text with every <visual> and <collision> element removed (MuJoCo would open
 /// their meshes), each full inertia tensor restated in its principal axes (the same
 /// tensor; MuJoCo's own diagonalization is accurate to 1e-7 only), and a
