@@ -83,6 +83,15 @@ TEST_CASE("MuJoCo agrees on the small robots: oblique prismatic axis, rotated in
     }
 }
 
+TEST_CASE("the big robots DART ships: DRC-Hubo (51 joints) and Atlas without its head (27 joints)") {
+    for (const char* path : {"/usr/share/doc/dart/data/urdf/drchubo/drchubo.urdf", "/usr/share/doc/dart/data/sdf/atlas/atlas_v3_no_head.urdf"}) {
+        Errors e = reference_vs_mujoco(path, 10, 14);
+        std::printf("%s: MuJoCo vs imported model file (Newton-Euler): M %.2e, C dq + G %.2e\n", path, e.M, e.h);
+        CHECK(e.M < 1e-9);
+        CHECK(e.h < 1e-9);
+    }
+}
+
 TEST_CASE("the comparison sees a misread inertial frame: the WAM without its <inertial><origin rpy>") {
     // The importer rotates each tensor from the inertial frame into the link frame; a model
     // that took the tensors as if in link axes is off by percents, which this check must see.

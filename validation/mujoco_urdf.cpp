@@ -120,13 +120,15 @@ std::string rewrite(const std::string& urdf_text, bool for_mujoco) {
         doc.Accept(&printer);
         return printer.CStr();
     }
-    // fusestatic (MuJoCo's URDF default) folds fixed-joint links into their parents, exactly.
+    // fusestatic (MuJoCo's URDF default) would merge fixed-joint links into their parents and
+    // diagonalize the merged tensor itself (to 1e-7, see to_principal_axes): keep them apart.
     TiXmlElement mujoco("mujoco"), compiler("compiler");
     compiler.SetAttribute("inertiafromgeom", "false");
     compiler.SetAttribute("balanceinertia", "false");
     compiler.SetAttribute("boundmass", "0");
     compiler.SetAttribute("boundinertia", "0");
     compiler.SetAttribute("discardvisual", "true");
+    compiler.SetAttribute("fusestatic", "false");
     mujoco.InsertEndChild(compiler);
     if (robot->FirstChild()) robot->InsertBeforeChild(robot->FirstChild(), mujoco);
     else robot->InsertEndChild(mujoco);
