@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "diagnostics.hpp"
 #include "test_support.hpp"
@@ -230,4 +231,27 @@ TEST_CASE("a missing URDF: one message naming the file") {
     CHECK(r.status == 2);
     CHECK(r.out == out + "/no such robot.urdf: error: cannot open file\n");
     CHECK(files_in(out).empty());
+}
+
+TEST_CASE("the KR5 cut at 200 places and with bytes flipped: an InputError with a position, never anything else") {
+    const std::string text = read_file(kr5_path);
+    std::mt19937_64 rng(5);
+    int errors = 0;
+    for (int k = 0; k < 400; ++k) {
+        std::string t = text;
+        if (k < 200) {
+            t.resize(static_cast<std::size_t>(rng() % text.size()));
+        } else {
+            for (int flips = 0; flips < 3; ++flips) t[static_cast<std::size_t>(rng() % t.size())] = static_cast<char>("<>\"=/ &x0-"[rng() % 10]);
+        }
+        try {
+            derive::import_urdf_text(t, "cut.urdf");
+        } catch (const derive::InputError& e) {
+            ++errors;
+            INFO(std::string(e.what()));
+            CHECK(std::string(e.what()).rfind("cut.urdf", 0) == 0);
+            CHECK(std::string(e.what()).find('\n') == std::string::npos);
+        }
+    }
+    CHECK(errors >= 200);  // every cut file is broken; a flip may land in a comment or a number
 }

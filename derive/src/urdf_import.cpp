@@ -33,6 +33,13 @@ namespace {
 // allows in robot files (declarations, comments, CDATA, DOCTYPE, entities) and reports the
 // first malformation with its line and column.
 
+/// A name as it may appear in a comment or a description: one line, printable.
+std::string printable(const std::string& s) {
+    std::string out;
+    for (unsigned char c : s) out += (c < 0x20 || c == 0x7F) ? '?' : static_cast<char>(c);
+    return out;
+}
+
 struct XmlElement {
     std::string name;
     int line = 0, column = 0;
@@ -133,7 +140,7 @@ private:
     }
     [[noreturn]] void fail(const std::string& what) const { fail_at(line_, column_, what); }
     [[noreturn]] void fail_at(int line, int column, const std::string& what) const {
-        throw InputError({file_, line, column}, "malformed XML: " + what);
+        throw InputError({file_, line, column}, "malformed XML: " + printable(what));
     }
     void skip_past(const char* end, const char* what) {
         int line = line_, column = column_;
@@ -323,12 +330,6 @@ std::string quoted(const std::string& s) {
     return out + "\"";
 }
 
-/// A name as it may appear in a comment or a description: one line, printable.
-std::string printable(const std::string& s) {
-    std::string out;
-    for (unsigned char c : s) out += (c < 0x20 || c == 0x7F) ? '?' : static_cast<char>(c);
-    return out;
-}
 
 /// A number as the text urdfdom and TinyXML read it: space-separated, C locale.
 bool parse_triple(const std::string& text, std::array<double, 3>& out) {
