@@ -23,6 +23,7 @@ add_library(derive_lib STATIC
   src/tree.cpp
   src/recursive_dynamics.cpp
   src/program_codegen.cpp
+  src/numeric_checks.cpp
   src/urdf_import.cpp
   src/import_command.cpp
   src/commands.cpp

@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
     app.fallthrough();  // --verbose may follow the subcommand
     CommonOptions common;
     app.add_flag("-v,--verbose", common.verbose, "Print the time of each stage on stderr");
+    app.add_option("--max-terms", common.max_terms,
+                   "Largest expanded world-frame entry of a tree model the symbolic (Lagrangian) forms may build (default 2000)")
+        ->check(CLI::PositiveNumber);
 
     EquationsOptions eq;
     CLI::App* equations = app.add_subcommand("equations", "Print K, U, L, the equations of motion, M, C and G");

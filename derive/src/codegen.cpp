@@ -2,12 +2,17 @@
 #include "codegen.hpp"
 
 #include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
 #include "cse.hpp"
 #include "model.hpp"
 #include "printer.hpp"
+#include "program_codegen.hpp"
+#include "recursive_dynamics.hpp"
 
 #ifndef DERIVE_VERSION
 #define DERIVE_VERSION "0.0.0"
@@ -46,6 +51,23 @@ public:
 private:
     GiNaC::exmap map_;
 };
+
+// Text from the model file as comment lines: a newline cannot end the comment, and a
+// trailing backslash cannot continue it onto the next line.
+std::string comment_lines(const std::string& text) {
+    std::string out, line;
+    auto flush = [&]() {
+        while (!line.empty() && (line.back() == '\\' || line.back() == ' ' || line.back() == '\r')) line.pop_back();
+        out += "// " + line + "\n";
+        line.clear();
+    };
+    for (char c : text) {
+        if (c == '\n') flush();
+        else line += c;
+    }
+    flush();
+    return out;
+}
 
 std::string cpp(const ex& e) {
     PrintStyle style;
@@ -131,15 +153,22 @@ private:
 /// Collects the functions of the header and their statistics.
 class HeaderWriter {
 public:
-    HeaderWriter(const Model& model, const Mechanics& mech, const GenerateOptions& options)
-        : model_(model), mech_(mech), options_(options), n_(static_cast<unsigned>(model.nq())),
-          ns_(options.name_space.empty() ? model.name : options.name_space) {}
+    HeaderWriter(const Model& model, const Mechanics* mech, const GenerateOptions& options)
+        : model_(model), mech_(mech ? *mech : no_mechanics()), recursive_(!mech), options_(options),
+          n_(static_cast<unsigned>(model.nq())), ns_(options.name_space.empty() ? model.name : options.name_space) {}
 
     GeneratedHeader write() {
         GeneratedHeader h;
         h.file_name = ns_ + ".hpp";
         std::ostringstream out;
         preamble(out);
+        if (recursive_) {
+            write_recursive(out);
+            out << "}  // namespace " << ns_ << "\n";
+            h.text = out.str();
+            h.stats = stats_;
+            return h;
+        }
         mass_matrix(out);
         coriolis_matrix(out);
         gravity(out);
@@ -155,6 +184,77 @@ public:
     }
 
 private:
+    static const Mechanics& no_mechanics() {
+        static const Mechanics none;
+        return none;
+    }
+
+    // Inputs of a function: coordinates as q[i], dq[i], ddq[i] (or x[i], x[nq + i] for the
+    // state vector), parameters as p.name, inputs as u[k].
+    InputSlots input_slots(bool state_vector) const {
+        InputSlots s;
+        for (unsigned i = 0; i < n_; ++i) {
+            const auto& c = model_.coordinates[i];
+            std::string k = std::to_string(i);
+            s[c.q] = state_vector ? InputSlot{"x[" + k + "]", "x"} : InputSlot{"q[" + k + "]", "q"};
+            s[c.dq] = state_vector ? InputSlot{"x[" + std::to_string(n_ + i) + "]", "x"} : InputSlot{"dq[" + k + "]", "dq"};
+            s[c.ddq] = InputSlot{"ddq[" + k + "]", "ddq"};
+        }
+        for (const auto& p : model_.parameters) s[p.symbol] = InputSlot{"p." + p.name, "p"};
+        for (std::size_t k = 0; k < model_.inputs.size(); ++k) s[model_.inputs[k].symbol] = InputSlot{"u[" + std::to_string(k) + "]", "u"};
+        return s;
+    }
+
+    void from_program(std::ostringstream& out, DynamicsFunction f, const std::string& signature, const std::string& doc,
+                      const std::vector<std::string>& params, bool state_vector = false) {
+        auto t0 = std::chrono::steady_clock::now();
+        Program program = recursive_program(model_, f);
+        auto t1 = std::chrono::steady_clock::now();
+        auto lvalue = [](const ProgramOutput& o) {
+            return o.array == "energy" ? std::string("const T energy") : o.array + "[" + std::to_string(o.index) + "]";
+        };
+        EmittedProgram e = emit_cpp_program(program, input_slots(state_vector), lvalue);
+        if (std::getenv("DERIVE_PROFILE"))
+            std::fprintf(stderr, "%s: build %.1f ms, %zu statements, print %.1f ms\n", signature.c_str(),
+                         std::chrono::duration<double, std::milli>(t1 - t0).count(), program.statements().size(),
+                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
+        out << doc << "template <class T>\ninline " << signature << " noexcept {\n";
+        for (const auto& fn : e.functions) out << "    using std::" << fn << ";\n";
+        for (const auto& p : params)
+            if (!e.arguments_read.count(p)) out << "    static_cast<void>(" << p << ");\n";
+        for (const auto& l : e.lines) out << "    " << l << "\n";
+        if (f == DynamicsFunction::kinetic_energy || f == DynamicsFunction::potential_energy) out << "    return energy;\n";
+        out << "}\n\n";
+        std::string name = signature.substr(signature.find(' ') + 1);
+        stats_.push_back({name.substr(0, name.find('(')), e.ops, e.ops});
+    }
+
+    void write_recursive(std::ostringstream& out) {
+        using F = DynamicsFunction;
+        from_program(out, F::mass_matrix, "void mass_matrix(const Params<T>& p, const T* q, T* M)",
+                     "/// Mass matrix M(q) [nq × nq], symmetric positive definite (composite-rigid-body algorithm).\n", {"p", "q"});
+        from_program(out, F::coriolis_matrix, "void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C)",
+                     "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n",
+                     {"p", "q", "dq"});
+        from_program(out, F::gravity, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n",
+                     {"p", "q"});
+        from_program(out, F::forward_dynamics, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
+                     "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n",
+                     {"p", "q", "dq", "u"});
+        from_program(out, F::inverse_dynamics, "void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q)",
+                     "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq (RNEA).\n",
+                     {"p", "q", "dq", "ddq"});
+        from_program(out, F::kinetic_energy, "T kinetic_energy(const Params<T>& p, const T* q, const T* dq)",
+                     "/// Kinetic energy K(q, dq) [J].\n", {"p", "q", "dq"});
+        from_program(out, F::potential_energy, "T potential_energy(const Params<T>& p, const T* q)", "/// Potential energy U(q) [J].\n",
+                     {"p", "q"});
+        rhs(out);
+        from_program(out, F::rhs_jacobian, "void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)",
+                     "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major\n"
+                     "/// (exact: forward-mode derivatives of the RNEA at the solved ddq, one LtDL solve a column).\n",
+                     model_.nu() == 0 ? std::vector<std::string>{"p", "x", "u", "B"} : std::vector<std::string>{"p", "x", "u"}, true);
+    }
+
     // The b of M ddq = b: Q − (C q̇ + G). The linear-solve recipe's m_i_j symbols are matched
     // by name with the locals emitted here.
     std::vector<Target> mass_and_bias_targets(const CodeNames& names, bool with_bias = true) {
@@ -199,7 +299,8 @@ private:
     void preamble(std::ostringstream& out) {
         out << "// Generated by derive " << DERIVE_VERSION << " from " << options_.source_name << ". DO NOT EDIT.\n";
         out << "// Model " << model_.name << ", content hash " << content_hash(model_.canonical_text()) << ".\n";
-        if (!model_.description.empty()) out << "// " << model_.description << "\n";
+        if (!model_.description.empty()) out << comment_lines(model_.description);
+        if (recursive_) out << "// Formulation: recursive (CRBA for M, RNEA for the bias and inverse dynamics, LtDL solves).\n";
         out << "//\n// Array layouts; every matrix is column-major (entry (i, j) at [i + j*rows]), so\n"
                "// Eigen::Map<Eigen::Matrix<T, rows, cols>> reads it as is.\n";
         out << "//   q, dq, ddq [nq]:";
@@ -401,6 +502,7 @@ private:
 
     const Model& model_;
     const Mechanics& mech_;
+    bool recursive_;
     const GenerateOptions& options_;
     unsigned n_;
     std::string ns_;
@@ -412,7 +514,11 @@ private:
 SolveMethod default_solve_method(std::size_t nq) { return nq <= 3 ? SolveMethod::closed_form : SolveMethod::ldlt; }
 
 GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const GenerateOptions& options) {
-    return HeaderWriter(model, mech, options).write();
+    return HeaderWriter(model, &mech, options).write();
+}
+
+GeneratedHeader generate_recursive_header(const Model& model, const GenerateOptions& options) {
+    return HeaderWriter(model, nullptr, options).write();
 }
 
 }  // namespace derive

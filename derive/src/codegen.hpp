@@ -32,6 +32,10 @@ struct GeneratedHeader {
 /// working folder, locale or order of declarations in the model file.
 GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const GenerateOptions& options);
 
+/// The header of a tree-form model from its recursive formulation (no symbolic M, C, G):
+/// cost polynomial in the number of joints.
+GeneratedHeader generate_recursive_header(const Model& model, const GenerateOptions& options);
+
 /// The solve method chosen when the user does not choose: by measurement (bench/), the
 /// closed form for nq ≤ 3, LDLᵀ above.
 SolveMethod default_solve_method(std::size_t nq);

@@ -11,6 +11,7 @@
 #include "mechanics.hpp"
 #include "model_diff.hpp"
 #include "model_file.hpp"
+#include "numeric_checks.hpp"
 #include "paper.hpp"
 #include "paper_diff.hpp"
 #include "report.hpp"
@@ -55,7 +56,7 @@ int run_equations(const CommonOptions& common, const EquationsOptions& options) 
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
-    Mechanics mech = derive_mechanics(model);
+    Mechanics mech = derive_mechanics(model, common.max_terms);
     timer.stage("derive");
     std::unique_ptr<Paper> paper;
     if (!options.paper.empty()) {
@@ -74,7 +75,7 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
-    Mechanics mech = derive_mechanics(model);
+    Mechanics mech = derive_mechanics(model, common.max_terms);
     timer.stage("derive");
     Paper paper = load_paper_file(options.paper, model, named_quantities(model, mech));
     timer.stage("load paper");
@@ -99,13 +100,29 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
 
 namespace derive {
 
-int run_generate(const CommonOptions& common, const GenerateCommandOptions& options) {
-    StageTimer timer(common.verbose);
-    Model model = load_model_file(options.model);
-    timer.stage("load model");
-    Mechanics mech = derive_mechanics(model);
+namespace {
+
+GenerateOptions generate_options(const Model& model, const GenerateCommandOptions& options) {
+    GenerateOptions g;
+    g.cse = !options.no_cse;
+    g.solve = options.solve == "closed" ? SolveMethod::closed_form
+              : options.solve == "ldlt" ? SolveMethod::ldlt
+                                        : default_solve_method(model.nq());
+    if (options.solve == "closed" && model.nq() > 3)
+        throw InputError({"--solve", 0, 0}, "the closed-form solve (adjugate) is emitted for nq <= 3 only; this model has nq = " +
+                                                std::to_string(model.nq()) + ": use --solve ldlt or auto");
+    g.source_name = std::filesystem::path(options.model).filename().string();
+    g.name_space = options.name_space;
+    if (!g.name_space.empty() && !is_cpp_identifier(g.name_space))
+        throw InputError({"--namespace", 0, 0}, "'" + g.name_space + "' is not a C++ identifier");
+    return g;
+}
+
+/// The Lagrangian header, after refusing a singular or indefinite M.
+GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, const std::string& file, std::size_t max_terms,
+                                  StageTimer& timer) {
+    Mechanics mech = derive_mechanics(model, max_terms);
     timer.stage("derive");
-    // A singular or indefinite M has no forward dynamics: refuse before emitting code for it.
     for (std::size_t i = 0; i < model.nq(); ++i)
         if (mech.M(static_cast<unsigned>(i), static_cast<unsigned>(i)).is_zero())
             throw InputError(model.coordinates[i].pos, "coordinate '" + model.coordinates[i].name +
@@ -113,28 +130,71 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
                                                            "] = 0): the mass matrix is singular");
     std::string where;
     if (!mass_matrix_positive_definite(model, mech.M, where))
-        throw InputError({options.model, 0, 0}, "the mass matrix is singular or indefinite: " + where);
+        throw InputError({file, 0, 0}, "the mass matrix is singular or indefinite: " + where);
     timer.stage("check M");
-    GenerateOptions g;
-    g.cse = !options.no_cse;
-    g.solve = options.solve == "closed" ? SolveMethod::closed_form
-              : options.solve == "ldlt" ? SolveMethod::ldlt
-                                        : default_solve_method(model.nq());
-    g.source_name = std::filesystem::path(options.model).filename().string();
-    g.name_space = options.name_space;
-    if (!g.name_space.empty() && !is_cpp_identifier(g.name_space))
-        throw InputError({"--namespace", 0, 0}, "'" + g.name_space + "' is not a C++ identifier");
-    GeneratedHeader header = generate_header(model, mech, g);
-    timer.stage("emit");
+    GeneratedHeader h = generate_header(model, mech, g);
+    timer.stage("emit (lagrange)");
+    return h;
+}
+
+long forward_dynamics_ops(const GeneratedHeader& h) {
+    for (const auto& s : h.stats)
+        if (s.function == "forward_dynamics") return s.after.total();
+    return 0;
+}
+
+}  // namespace
+
+int run_generate(const CommonOptions& common, const GenerateCommandOptions& options) {
+    StageTimer timer(common.verbose);
+    Model model = load_model_file(options.model);
+    timer.stage("load model");
+    GenerateOptions g = generate_options(model, options);
+    if (options.formulation == "recursive" && !model.tree_form)
+        throw InputError({options.model, 0, 0}, "--formulation recursive needs tree-form bodies (parent, joint, origin, com); "
+                                                "this model gives world-frame positions");
+    // World-form models have no tree to recurse over; a tree is derived both ways when the
+    // symbolic form stays small ("auto"), and the fewer operations in forward_dynamics win.
+    GeneratedHeader header;
+    std::string formulation = options.formulation;
+    std::vector<CheckResult> checks;
+    if (formulation != "lagrange" && model.tree_form) {
+        checks = numeric_structural_checks(model, 16);
+        timer.stage("numeric checks");
+        for (const auto& c : checks)
+            if (!c.passed) throw std::logic_error("the recursive formulation fails its own check '" + c.name + "': " + c.detail);
+        header = generate_recursive_header(model, g);
+        timer.stage("emit (recursive)");
+        formulation = "recursive";
+        if (options.formulation == "auto" && model.nq() <= 4) {
+            try {
+                GeneratedHeader lagrange = lagrangian_header(model, g, options.model, common.max_terms, timer);
+                if (forward_dynamics_ops(lagrange) < forward_dynamics_ops(header)) {
+                    header = lagrange;
+                    formulation = "lagrange";
+                }
+            } catch (const InputError&) {
+                // Too large symbolically (world_form's limit): the recursive one stands.
+            }
+        }
+    } else {
+        header = lagrangian_header(model, g, options.model, common.max_terms, timer);
+        formulation = "lagrange";
+    }
     std::error_code ec;
     std::filesystem::create_directories(options.output_dir, ec);
     if (ec) throw OutputError(options.output_dir + ": cannot create folder: " + ec.message());
     write_files_atomically({{(std::filesystem::path(options.output_dir) / header.file_name).string(), header.text}});
     timer.stage("write");
     if (options.stats) {
+        std::printf("formulation: %s\n", formulation.c_str());
         std::printf("%-18s %-62s %s\n", "function", "before optimization", "after");
         for (const auto& s : header.stats)
             std::printf("%-18s %-62s %s\n", s.function.c_str(), s.before.str().c_str(), s.after.str().c_str());
+        if (!checks.empty()) {
+            std::printf("structural checks of the recursive formulation:\n");
+            for (const auto& c : checks) std::printf("  %s %s: %s\n", c.passed ? "ok    " : "FAILED", c.name.c_str(), c.detail.c_str());
+        }
     }
     return exit_ok;
 }
@@ -148,7 +208,7 @@ int run_diff(const CommonOptions& common, const DiffOptions& options) {
     Model a = load_model_file(options.model_a);
     Model b = load_model_file(options.model_b);
     timer.stage("load models");
-    Mechanics ma = derive_mechanics(a), mb = derive_mechanics(b);
+    Mechanics ma = derive_mechanics(a, common.max_terms), mb = derive_mechanics(b, common.max_terms);
     timer.stage("derive");
     ModelDiff diff = diff_models(a, ma, b, mb);
     timer.stage("diff");

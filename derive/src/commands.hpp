@@ -1,6 +1,7 @@
 // The subcommands of `derive`, each a function from parsed options to an exit status.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace derive {
@@ -10,6 +11,7 @@ enum ExitStatus { exit_ok = 0, exit_differs = 1, exit_error = 2 };
 
 struct CommonOptions {
     bool verbose = false;  // stage timings on stderr
+    std::size_t max_terms = 2000;  // symbolic (Lagrangian) size limit of a tree model's world pose entries
 };
 
 struct EquationsOptions {

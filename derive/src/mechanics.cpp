@@ -1,6 +1,8 @@
 // Derivation: positions → velocities → energies → Lagrangian → Euler–Lagrange → M, C, G.
 #include "mechanics.hpp"
 
+#include "tree.hpp"
+
 namespace derive {
 
 using GiNaC::ex;
@@ -50,7 +52,7 @@ BodyMechanics body_mechanics(const Model& model, const Body& body, const TrigCan
     if (body.rotation == Body::Rotation::scalar) K += body.axis_inertia * body.rate * body.rate / 2;
     if (body.rotation == Body::Rotation::tensor) {
         // Body-axis angular velocity from the skew matrix Rᵀ Ṙ.
-        matrix R = rotation_matrix(body.orientation);
+        matrix R = body.in_tree ? body.world_rotation : rotation_matrix(body.orientation);
         matrix Rdot(3, 3);
         for (unsigned i = 0; i < 3; ++i)
             for (unsigned j = 0; j < 3; ++j) Rdot(i, j) = time_derivative(model, R(i, j));
@@ -69,7 +71,12 @@ BodyMechanics body_mechanics(const Model& model, const Body& body, const TrigCan
 
 }  // namespace
 
-Mechanics derive_mechanics(const Model& model) {
+Mechanics derive_mechanics(const Model& model, std::size_t max_terms) {
+    if (model.tree_form) return derive_mechanics_of_world_form(world_form(model, max_terms));
+    return derive_mechanics_of_world_form(model);
+}
+
+Mechanics derive_mechanics_of_world_form(const Model& model) {
     TrigCanonical trig = trig_canonical_for(model);
     const unsigned n = static_cast<unsigned>(model.nq());
     Mechanics m;

@@ -45,7 +45,11 @@ GiNaC::matrix rotation_matrix(const std::vector<ElementaryRotation>& factors);
 
 /// Derives every quantity of `model`. The Coriolis matrix is the Christoffel one,
 /// C_kj = Σᵢ ½(∂M_kj/∂qᵢ + ∂M_ki/∂q_j − ∂M_ij/∂q_k) q̇ᵢ, which makes Ṁ − 2C skew-symmetric.
-Mechanics derive_mechanics(const Model& model);
+/// Tree-form models are first multiplied out into world form (world_form(), bounded by
+/// `max_terms`).
+Mechanics derive_mechanics(const Model& model, std::size_t max_terms = 2000);
+/// The derivation proper, for a model whose bodies have world positions and rotations.
+Mechanics derive_mechanics_of_world_form(const Model& model);
 
 /// Named derived quantities, as the paper file refers to them: K, U, L, M, C, G, Q, h,
 /// K_<body>, U_<body>, x_/y_/z_<body>, vx_/vy_/vz_<body>, v2_<body>, p_<body>, v_<body>,

@@ -56,6 +56,18 @@ std::string Model::canonical_text() const {
             out << "\n inertia " << text(b.inertia) << "\n";
         }
         if (b.potential != 0) out << " potential " << text(b.potential) << "\n";
+        if (b.in_tree) {
+            static const char* types[] = {"revolute", "prismatic", "fixed"};
+            out << " parent " << b.parent << " joint " << types[static_cast<int>(b.joint.type)];
+            if (b.joint.type != Joint::Type::fixed)
+                out << " " << coordinates[b.joint.coordinate].name << " axis " << text(b.joint.axis[0]) << ", "
+                    << text(b.joint.axis[1]) << ", " << text(b.joint.axis[2]);
+            out << "\n origin " << text(b.origin_xyz[0]) << ", " << text(b.origin_xyz[1]) << ", " << text(b.origin_xyz[2])
+                << " rpy " << text(b.origin_rpy[0]) << ", " << text(b.origin_rpy[1]) << ", " << text(b.origin_rpy[2]) << "\n";
+            if (b.has_mass)
+                out << " mass " << text(b.mass) << " com " << text(b.com[0]) << ", " << text(b.com[1]) << ", " << text(b.com[2])
+                    << " inertia " << text(b.inertia) << "\n";
+        }
     }
     if (potential != 0) out << "potential " << text(potential) << "\n";
     if (has_gravity) out << "gravity " << text(gravity[0]) << ", " << text(gravity[1]) << ", " << text(gravity[2]) << "\n";

@@ -41,6 +41,16 @@ struct ElementaryRotation {
     GiNaC::ex angle;
 };
 
+/// The joint of a tree-form body: how its frame moves relative to the joint frame.
+struct Joint {
+    enum class Type { revolute, prismatic, fixed };
+    Type type = Type::fixed;
+    std::array<GiNaC::ex, 3> axis{0, 0, 1};  // unit vector in the joint frame
+    std::size_t coordinate = 0;              // index into Model::coordinates (not for fixed)
+    std::vector<std::pair<std::string, GiNaC::ex>> limits;  // lower, upper, velocity, effort: data only
+    SourcePos pos;
+};
+
 /// A rigid body. Translational energy needs `mass` and `position` (of the centre of mass);
 /// rotational energy is either the paper's scalar form ½ I ω² (eqs. 5, 6) or an orientation
 /// R = R1 R2 ... with the inertia tensor about the centre of mass in body axes.
@@ -57,14 +67,25 @@ struct Body {
     std::vector<ElementaryRotation> orientation;  // tensor form
     GiNaC::matrix inertia{3, 3};                  // tensor form, body axes
     GiNaC::ex potential = 0;                      // explicit potential of this body
+
+    // Tree form (issue 9): body frame = parent frame · origin (xyz, then Rz·Ry·Rx of rpy) ·
+    // joint motion; `com` and `inertia` are in body axes. World-form fields above are unused,
+    // except `mass`/`has_mass` and `inertia`.
+    bool in_tree = false;
+    std::string parent = "world";
+    Joint joint;
+    std::array<GiNaC::ex, 3> origin_xyz{0, 0, 0}, origin_rpy{0, 0, 0};
+    std::array<GiNaC::ex, 3> com{0, 0, 0};
+    GiNaC::matrix world_rotation{3, 3};  // world from body, filled by world_form() (tree.hpp)
 };
 
 struct Model {
     std::string name, description, file;
     std::vector<Coordinate> coordinates;  // the order of q, as declared
     std::vector<Parameter> parameters;    // sorted by name
-    std::vector<Input> inputs;            // sorted by name
-    std::vector<Body> bodies;             // sorted by name
+    std::vector<Input> inputs;            // in the order the file declares them (u is an API vector)
+    std::vector<Body> bodies;             // world form: by name; tree form: parents first, then by name
+    bool tree_form = false;               // bodies given as a kinematic tree
     GiNaC::ex potential = 0;              // explicit potential not tied to a body
     bool has_gravity = false;
     std::array<GiNaC::ex, 3> gravity{0, 0, 0};  // gravity vector in world axes

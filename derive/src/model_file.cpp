@@ -124,7 +124,7 @@ private:
                 model_.inputs.push_back(u);
             }
         }
-        std::sort(model_.inputs.begin(), model_.inputs.end(), [](const Input& a, const Input& b) { return a.name < b.name; });
+        // Inputs keep the file's order, as coordinates do: u is a vector of the generated API.
 
         for (auto& c : model_.coordinates) c.q = GiNaC::symbol(c.name, tex_name(c.name, 0));
         for (auto& c : model_.coordinates) c.dq = GiNaC::symbol("d" + c.name, tex_name(c.name, 1));
@@ -158,6 +158,12 @@ private:
     void read_bodies() {
         const toml::array& arr = doc_.required_array(doc_.root(), "bodies", "the model");
         if (arr.empty()) throw InputError(doc_.pos_of(arr), "the model needs at least one body");
+        for (const toml::node& node : arr) {
+            const toml::table& t = doc_.as_table(node, "each body");
+            for (const char* key : {"parent", "joint", "origin", "com"})
+                if (t.contains(key)) model_.tree_form = true;
+        }
+        if (model_.tree_form) return read_tree(arr);
         for (const toml::node& node : arr) {
             const toml::table& t = doc_.as_table(node, "each body");
             doc_.allow_only(t, {"name", "mass", "position", "rotation", "orientation", "inertia", "potential"});
@@ -196,6 +202,147 @@ private:
         std::vector<std::size_t> order(model_.bodies.size());
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
         std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return model_.bodies[a].name < model_.bodies[b].name; });
+        std::vector<Body> bodies;
+        std::vector<const toml::table*> tables;
+        for (std::size_t i : order) {
+            bodies.push_back(model_.bodies[i]);
+            tables.push_back(body_tables_[i]);
+        }
+        model_.bodies = std::move(bodies);
+        body_tables_ = std::move(tables);
+    }
+
+
+    // Tree form: bodies with a parent, a joint, an origin, a centre of mass and an inertia.
+    void read_tree(const toml::array& arr) {
+        std::vector<SourcePos> joint_coordinate_pos(model_.coordinates.size());
+        std::vector<bool> claimed_coordinate(model_.coordinates.size(), false);
+        for (const toml::node& node : arr) {
+            const toml::table& t = doc_.as_table(node, "each body");
+            Body b;
+            b.name = doc_.required_string(t, "name", "a body");
+            b.pos = doc_.pos_of(t, "name");
+            claim(b.name, b.pos, "body");
+            std::string ctx = "body '" + b.name + "'";
+            for (const char* key : {"position", "rotation", "orientation", "potential"})
+                if (t.contains(key))
+                    throw InputError(doc_.pos_of(t, key), ctx + ": '" + key +
+                                     "' belongs to the world form, but this model gives its bodies as a tree "
+                                     "(parent, joint, origin, com): use one form for every body");
+            doc_.allow_only(t, {"name", "parent", "joint", "origin", "mass", "com", "inertia"});
+            if (b.name == "world") throw InputError(b.pos, "'world' names the fixed frame, not a body");
+            b.in_tree = true;
+            b.rotation = Body::Rotation::tensor;
+            b.parent = doc_.optional_string(t, "parent", "world");
+            if (const toml::table* j = doc_.optional_table(t, "joint", ctx)) read_joint(*j, b, ctx, claimed_coordinate, joint_coordinate_pos);
+            if (const toml::table* o = doc_.optional_table(t, "origin", ctx)) {
+                doc_.allow_only(*o, {"xyz", "rpy"});
+                if (o->contains("xyz")) b.origin_xyz = vector3(*o, "xyz", ctx + " origin");
+                if (o->contains("rpy")) b.origin_rpy = vector3(*o, "rpy", ctx + " origin");
+            }
+            b.has_mass = t.contains("mass");
+            if (b.has_mass) b.mass = expression(t, "mass", ctx);
+            if (t.contains("com")) b.com = vector3(t, "com", ctx);
+            if (t.contains("inertia")) read_inertia(t, b, ctx);
+            if (!b.has_mass && (t.contains("com") || t.contains("inertia")))
+                throw InputError(doc_.pos_of(t, t.contains("com") ? "com" : "inertia"),
+                                 ctx + " gives a centre of mass or an inertia but no 'mass'");
+            model_.bodies.push_back(std::move(b));
+            body_tables_.push_back(&t);
+        }
+        for (std::size_t i = 0; i < model_.coordinates.size(); ++i)
+            if (!claimed_coordinate[i])
+                throw InputError(model_.coordinates[i].pos, "coordinate '" + model_.coordinates[i].name +
+                                                                "' is moved by no joint: every coordinate of a tree-form model belongs to one joint");
+        order_tree();
+    }
+
+    void read_joint(const toml::table& j, Body& b, const std::string& ctx, std::vector<bool>& claimed, std::vector<SourcePos>& where) {
+        doc_.allow_only(j, {"type", "axis", "coordinate", "limit"});
+        b.joint.pos = doc_.pos_of(j);
+        std::string type = doc_.optional_string(j, "type", "fixed");
+        if (type == "revolute") b.joint.type = Joint::Type::revolute;
+        else if (type == "prismatic") b.joint.type = Joint::Type::prismatic;
+        else if (type == "fixed") b.joint.type = Joint::Type::fixed;
+        else throw InputError(doc_.pos_of(j, "type"), ctx + " joint type must be \"revolute\", \"prismatic\" or \"fixed\", not \"" + type + "\"");
+        if (b.joint.type == Joint::Type::fixed) {
+            for (const char* key : {"axis", "coordinate"})
+                if (j.contains(key)) throw InputError(doc_.pos_of(j, key), ctx + " has a fixed joint, which takes no '" + key + "'");
+            return;
+        }
+        std::string on = doc_.required_string(j, "coordinate", ctx + " joint");
+        auto it = std::find_if(model_.coordinates.begin(), model_.coordinates.end(), [&](const Coordinate& c) { return c.name == on; });
+        SourcePos cpos = doc_.pos_of(j, "coordinate");
+        if (it == model_.coordinates.end()) throw InputError(cpos, ctx + " joint moves unknown coordinate '" + on + "'");
+        std::size_t k = static_cast<std::size_t>(it - model_.coordinates.begin());
+        if (claimed[k]) throw InputError(cpos, "coordinate '" + on + "' is moved by two joints (first at " + where[k].str() + ")");
+        claimed[k] = true;
+        where[k] = cpos;
+        b.joint.coordinate = k;
+        std::array<GiNaC::ex, 3> axis = j.contains("axis") ? vector3(j, "axis", ctx + " joint") : std::array<GiNaC::ex, 3>{0, 0, 1};
+        SourcePos apos = doc_.pos_of(j, "axis");
+        double norm2 = 0;
+        for (const auto& a : axis) {
+            if (depends_on_state(a)) throw InputError(apos, ctx + " joint axis must not depend on the state");
+            double v = value_of(a, apos, ctx + " joint axis component");
+            norm2 += v * v;
+        }
+        if (!(norm2 > 1e-24)) throw InputError(apos, ctx + " joint axis is zero: a joint needs a direction");
+        // Normalized exactly: [0, 0, 1] stays itself, [1, 1, 0] becomes [1/sqrt(2), 1/sqrt(2), 0].
+        GiNaC::ex n2 = axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2];
+        GiNaC::ex n = GiNaC::sqrt(n2);
+        for (auto& a : axis) a = a / n;
+        b.joint.axis = axis;
+        if (const toml::table* lim = doc_.optional_table(j, "limit", ctx + " joint")) {
+            doc_.allow_only(*lim, {"lower", "upper", "velocity", "effort"});
+            for (const char* key : {"lower", "upper", "velocity", "effort"})
+                if (lim->contains(key)) b.joint.limits.emplace_back(key, expression(*lim, key, ctx + " joint limit"));
+        }
+    }
+
+    void read_inertia(const toml::table& t, Body& b, const std::string& ctx) {
+        const toml::array& rows = doc_.required_array(t, "inertia", ctx);
+        if (rows.size() != 3) throw InputError(doc_.pos_of(rows), ctx + " inertia must be a 3×3 array of arrays");
+        for (unsigned i = 0; i < 3; ++i) {
+            const toml::array* row = rows[i].as_array();
+            if (!row || row->size() != 3) throw InputError(doc_.pos_of(rows[i]), ctx + " inertia row " + std::to_string(i) + " must have 3 entries");
+            for (unsigned j = 0; j < 3; ++j)
+                b.inertia(i, j) = expression((*row)[j], ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+        }
+    }
+
+    // Parents before children (what the recursions need), siblings by name: the file's
+    // layout changes nothing. Unknown parents and cycles are errors at the body.
+    void order_tree() {
+        std::map<std::string, std::size_t> index;
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) index[model_.bodies[i].name] = i;
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            if (b.parent == "world") continue;
+            if (!index.count(b.parent))
+                throw InputError(doc_.pos_of(*body_tables_[i], "parent"), "body '" + b.name + "' has unknown parent '" + b.parent + "'");
+            // Walk up: a chain longer than the number of bodies has a loop.
+            std::string at = b.parent;
+            for (std::size_t steps = 0; at != "world"; ++steps) {
+                if (at == b.name || steps > model_.bodies.size())
+                    throw InputError(doc_.pos_of(*body_tables_[i], "parent"), "body '" + b.name + "' is its own ancestor: the bodies must form a tree");
+                at = model_.bodies[index.at(at)].parent;
+            }
+        }
+        std::vector<std::size_t> order;
+        std::vector<std::string> frontier = {"world"};
+        while (!frontier.empty()) {
+            std::string parent = frontier.front();
+            frontier.erase(frontier.begin());
+            std::vector<std::size_t> children;
+            for (std::size_t i = 0; i < model_.bodies.size(); ++i)
+                if (model_.bodies[i].parent == parent) children.push_back(i);
+            std::sort(children.begin(), children.end(), [&](std::size_t a, std::size_t b) { return model_.bodies[a].name < model_.bodies[b].name; });
+            for (std::size_t c : children) {
+                order.push_back(c);
+                frontier.push_back(model_.bodies[c].name);
+            }
+        }
         std::vector<Body> bodies;
         std::vector<const toml::table*> tables;
         for (std::size_t i : order) {
@@ -278,8 +425,22 @@ private:
             }
             if (b.rotation == Body::Rotation::tensor) validate_inertia_tensor(b, doc_.pos_of(t, "inertia"), ctx);
         }
-        // A coordinate that no expression mentions leaves a zero row in M.
-        for (std::size_t i = 0; i < model_.coordinates.size(); ++i) {
+        for (std::size_t i = 0; i < model_.bodies.size() && model_.tree_form; ++i) {
+            const Body& b = model_.bodies[i];
+            const toml::table& t = *body_tables_[i];
+            auto constant = [&](const std::array<GiNaC::ex, 3>& v, const SourcePos& pos, const std::string& what) {
+                for (const auto& x : v)
+                    if (depends_on_state(x)) throw InputError(pos, "body '" + b.name + "' " + what + " must not depend on the state");
+            };
+            if (const toml::table* o = t.get_as<toml::table>("origin")) {
+                constant(b.origin_xyz, doc_.pos_of(*o, "xyz"), "origin xyz");
+                constant(b.origin_rpy, doc_.pos_of(*o, "rpy"), "origin rpy");
+            }
+            constant(b.com, doc_.pos_of(t, "com"), "com");
+        }
+        // A coordinate that no expression mentions leaves a zero row in M (tree form: every
+        // coordinate has its joint, checked while reading).
+        for (std::size_t i = 0; i < model_.coordinates.size() && !model_.tree_form; ++i) {
             const Coordinate& c = model_.coordinates[i];
             bool used = false;
             auto uses = [&](const GiNaC::ex& e) { return e.has(c.q) || e.has(c.dq); };

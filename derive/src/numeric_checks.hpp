@@ -1,0 +1,20 @@
+// Structural checks of the recursive formulation, numerically at seeded states: for models
+// whose symbolic M, C, G are too large to form.
+#pragma once
+
+#include <vector>
+
+#include "model.hpp"
+#include "structural_checks.hpp"
+
+namespace derive {
+
+/// The identities of structural_checks(), evaluated in double precision from the recursive
+/// programs at `samples` seeded random states with the model's parameter values: M symmetric
+/// positive definite; C(q, 0) = 0; Ṁ − 2C skew (Ṁ by central differences); G = ∂U/∂q
+/// (central differences); h = C q̇ + G; K = ½ q̇ᵀ M q̇; inverse dynamics of forward dynamics
+/// returns Q(u). Throws InputError naming the coordinate and its joint's line when a
+/// coordinate has no inertia (its subtree has no mass).
+std::vector<CheckResult> numeric_structural_checks(const Model& model, int samples);
+
+}  // namespace derive

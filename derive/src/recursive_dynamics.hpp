@@ -1,0 +1,28 @@
+// The recursive formulation of a tree-form model: Featherstone's algorithms (RNEA, CRBA, an
+// LᵀDL factorization along the tree) written out as straight-line programs, so that every
+// generated function costs a polynomial in the number of joints and no sum is ever expanded.
+#pragma once
+
+#include "model.hpp"
+#include "program.hpp"
+
+namespace derive {
+
+/// Which generated function a program computes; its outputs are the header's arrays.
+enum class DynamicsFunction {
+    mass_matrix,        // M [nq × nq], column-major (CRBA)
+    coriolis_matrix,    // C [nq × nq]: ½(Ṁ + ∂p/∂q − (∂p/∂q)ᵀ) with p = M q̇ (Christoffel: Ṁ − 2C skew)
+    gravity,            // G [nq] (RNEA at rest)
+    bias,               // h = C q̇ + G [nq] (RNEA at q̈ = 0)
+    forward_dynamics,   // ddq [nq]: M ddq = Q(u) − h
+    inverse_dynamics,   // Q [nq] = M ddq + h (RNEA)
+    kinetic_energy,     // energy [1]
+    potential_energy,   // energy [1]
+    rhs_jacobian,       // A [nx × nx], B [nx × nu]: ∂ddq/∂(q, dq) = −M⁻¹ ∂RNEA/∂(q, dq) at the solved ddq
+};
+
+/// The program of one function for a tree-form model (model.tree_form), in the model's own
+/// symbols (q, dq, ddq, u, parameters), pruned to what its outputs need.
+Program recursive_program(const Model& model, DynamicsFunction function);
+
+}  // namespace derive
