@@ -1,11 +1,16 @@
-# runtime: integrates generated models (SUNDIALS CVODE/ARKODE, or header-only RK4).
+# runtime: integrates generated models (SUNDIALS CVODE/ARKODE, or the header-only DP5 and RK4),
+# open or closed loop; the LQR design of the control example.
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(derive_runtime STATIC
   src/simulate.cpp
+  src/solvers.cpp
+  src/model.cpp
   src/cvode_stepper.cpp
   src/arkode_stepper.cpp
   src/rk4_stepper.cpp
+  src/dp5_stepper.cpp
+  src/lqr.cpp
   src/signals.cpp
   src/csv.cpp
 )

@@ -6,18 +6,23 @@
 // dtheta1]. Initial state: at rest, pendulum upright (theta0 = theta1 = 0, Fig. 5a), or
 // hanging (theta1 = pi) with --initial hanging. Input: tau = 0 until t = 0.2 s, then 0.5 N·m
 // (a step; the integrator restarts there and never steps across it). Horizon 5 s.
-// Solver: arkode-erk (Dormand-Prince) by default, the fastest here (see README); tolerances
-// rtol 1e-6, atol 1e-9 by default; rk4 uses a fixed step (--step, 1e-4 s).
+// Solver: arkode-erk (Dormand-Prince) by default (see README); dp5 is the same method from the
+// header-only dopri5.hpp, without SUNDIALS; tolerances rtol 1e-6, atol 1e-9 by default; rk4
+// uses a fixed step (--step, 1e-4 s).
 //
 // Writes the CSV t,theta0,theta1,dtheta0,dtheta1,tau at t = k·dt-out (default 0.01 s), angles
-// unwrapped, with --out; the paper's figures as PNG with --plots DIR; prints statistics.
+// unwrapped, with --out; the paper's figures as PNG with --plots DIR (drawn from a second run
+// with output every 0.001 s, so the fast late oscillation is smooth; the data and the gnuplot
+// script go to DIR/data/); prints statistics summed over the integration's restarts.
 // Exit status: 0 done, 2 bad arguments, 3 integration failed (FILE is not written; the
 // samples up to the failure go to FILE.partial.csv), 4 output or plotting failed.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "derive_runtime/csv.hpp"
 #include "derive_runtime/simulate.hpp"
@@ -53,7 +58,10 @@ int main(int argc, char** argv) {
     app.add_option("--initial", initial, "Initial pose at rest: upright (theta1 = 0) or hanging (theta1 = pi)")
         ->check(CLI::IsMember({"upright", "hanging"}))
         ->capture_default_str();
-    app.add_option("--solver", solver, "Integrator: " + join(derive_runtime::solver_names()))
+    std::string solver_help = "Integrator:";
+    for (const auto& n : derive_runtime::solver_names())
+        solver_help += "\n  " + n + ": " + derive_runtime::solver_description(derive_runtime::parse_solver(n));
+    app.add_option("--solver", solver, solver_help)
         ->check(CLI::IsMember(derive_runtime::solver_names()))
         ->capture_default_str();
     app.add_option("--rtol", options.rtol, "Relative tolerance (adaptive solvers)")->capture_default_str();
@@ -90,8 +98,12 @@ int main(int argc, char** argv) {
             return exit_usage;
         }
         if (!model->set_parameter(name, value)) {
-            std::cerr << "paper_experiment: unknown parameter '" << name << "' of " << model_name
-                      << "; valid: " << join(model->info().parameters) << "\n";
+            std::cerr << "paper_experiment: " << derive_runtime::unknown_parameter_message(model->info(), name) << "\n";
+            return exit_usage;
+        }
+        std::string problem = derive_runtime::parameter_value_problem(model->info(), name, value);
+        if (!problem.empty()) {
+            std::cerr << "paper_experiment: --param " << assignment << ": " << problem << "\n";
             return exit_usage;
         }
     }
@@ -109,10 +121,15 @@ int main(int argc, char** argv) {
     }
 
     const auto& s = result.stats;
+    char step_text[48] = "";
+    if (solver == "rk4") std::snprintf(step_text, sizeof step_text, ", step %g s", options.step);
     std::printf("model %s, solver %s, initial %s, rtol %g, atol %g%s\n", model_name.c_str(), solver.c_str(), initial.c_str(),
-                options.rtol, options.atol, solver == "rk4" ? (", step " + std::to_string(options.step)).c_str() : "");
-    std::printf("steps %ld, rhs evaluations %ld, Jacobian evaluations %ld, error-test failures %ld, wall time %.3f ms\n", s.steps,
-                s.rhs_evals, s.jac_evals, s.error_test_failures, s.wall_seconds * 1e3);
+                options.rtol, options.atol, step_text);
+    // Totals over the whole run: the integration restarts at the torque step (and the counts
+    // of every segment are summed). Rejected steps are routine for an adaptive solver.
+    std::printf("steps %ld (%ld more rejected by the error test), rhs evaluations %ld, Jacobian evaluations %ld, "
+                "integration started %ld times (at t = 0 and at each input jump), wall time %.3f ms\n",
+                s.steps, s.error_test_failures, s.rhs_evals, s.jac_evals, s.restarts, s.wall_seconds * 1e3);
     if (!result.trajectory.t.empty()) {
         const auto& x = result.trajectory.x.back();
         std::printf("at t = %g s: theta0 = %.6f rad, theta1 = %.6f rad, dtheta0 = %.6f rad/s, dtheta1 = %.6f rad/s\n",
@@ -132,7 +149,13 @@ int main(int argc, char** argv) {
         }
         if (!out.empty()) derive_runtime::write_file_atomically(out, csv);
         if (!plots.empty()) {
-            write_paper_figures(plots, *model, result.trajectory, model_name + ", " + solver);
+            // The figures from output every 0.001 s (or finer, as asked): the steps are the same
+            // (outputs are interpolated), only the samples are denser.
+            derive_runtime::SimulationOptions dense = options;
+            dense.dt_out = std::min(options.dt_out, std::max(0.001, (options.t_end - options.t0) / 200000));  // ≤ 200 001 samples
+            derive_runtime::SimulationResult fine = derive_runtime::simulate(*model, x0, {tau.get()}, dense);
+            if (!fine.complete) throw std::runtime_error("the dense run for the figures failed: " + fine.error);
+            write_paper_figures(plots, *model, fine.trajectory, model_name + ", " + solver);
             std::printf("figures written to %s/ (fig07, fig12-fig15, fig20, fig21*)\n", plots.c_str());
         }
     } catch (const std::exception& e) {

@@ -1,66 +1,66 @@
 // CVODE: BDF with Newton and the dense analytic Jacobian, or Adams with fixed-point iteration.
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include "integration_error.hpp"
-#include "stepper.hpp"
+#include "sundials_support.hpp"
 
 namespace derive_runtime {
 namespace {
 
+using namespace sundials_support;
+
 class CvodeStepper final : public Stepper {
 public:
-    CvodeStepper(const RightHandSide& f, int nx, const SimulationOptions& o, bool bdf) : f_(f), nx_(nx) {
-        y_ = N_VNew_Serial(nx, ctx_);
-        mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_);
-        if (!y_ || !mem_) throw IntegrationError("CVODE: out of memory");
-        N_VConst(0.0, y_);
-        check(CVodeInit(mem_, sundials_rhs, o.t0, y_), "CVodeInit");
-        check(CVodeSStolerances(mem_, o.rtol, o.atol), "CVodeSStolerances");
-        check(CVodeSetUserData(mem_, const_cast<RightHandSide*>(&f_)), "CVodeSetUserData");
-        check(CVodeSetMaxNumSteps(mem_, o.max_steps), "CVodeSetMaxNumSteps");
-        if (o.max_step > 0) check(CVodeSetMaxStep(mem_, o.max_step), "CVodeSetMaxStep");
+    CvodeStepper(const RightHandSide& f, int nx, const SimulationOptions& o, bool bdf)
+        : f_(f), nx_(nx), y_(require(N_VNew_Serial(nx, ctx_), "N_VNew_Serial")),
+          mem_(require(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_), "CVodeCreate")) {
+        N_VConst(0.0, y_.get());
+        check(CVodeInit(mem(), rhs, o.t0, y_.get()), "CVodeInit");
+        check(CVodeSetErrHandlerFn(mem(), error_handler, &messages_), "CVodeSetErrHandlerFn");
+        check(CVodeSStolerances(mem(), o.rtol, o.atol), "CVodeSStolerances");
+        check(CVodeSetUserData(mem(), const_cast<RightHandSide*>(&f_)), "CVodeSetUserData");
+        check(CVodeSetMaxNumSteps(mem(), o.max_steps), "CVodeSetMaxNumSteps");
+        if (o.max_step > 0) check(CVodeSetMaxStep(mem(), o.max_step), "CVodeSetMaxStep");
         if (bdf) {
-            A_ = SUNDenseMatrix(nx, nx, ctx_);
-            ls_ = SUNLinSol_Dense(y_, A_, ctx_);
-            check(CVodeSetLinearSolver(mem_, ls_, A_), "CVodeSetLinearSolver");
-            check(CVodeSetJacFn(mem_, sundials_jacobian), "CVodeSetJacFn");
+            A_.reset(require(SUNDenseMatrix(nx, nx, ctx_), "SUNDenseMatrix"));
+            ls_.reset(require(SUNLinSol_Dense(y_.get(), A_.get(), ctx_), "SUNLinSol_Dense"));
+            check(CVodeSetLinearSolver(mem(), ls_.get(), A_.get()), "CVodeSetLinearSolver");
+            check(CVodeSetJacFn(mem(), jacobian), "CVodeSetJacFn");
         } else {
-            nls_ = SUNNonlinSol_FixedPoint(y_, 0, ctx_);
-            check(CVodeSetNonlinearSolver(mem_, nls_), "CVodeSetNonlinearSolver");
+            nls_.reset(require(SUNNonlinSol_FixedPoint(y_.get(), 0, ctx_), "SUNNonlinSol_FixedPoint"));
+            check(CVodeSetNonlinearSolver(mem(), nls_.get()), "CVodeSetNonlinearSolver");
         }
-    }
-    ~CvodeStepper() override {
-        CVodeFree(&mem_);
-        if (ls_) SUNLinSolFree(ls_);
-        if (A_) SUNMatDestroy(A_);
-        if (nls_) SUNNonlinSolFree(nls_);
-        N_VDestroy(y_);
     }
 
     void restart(double t, const double* x, double stop) override {
-        for (int i = 0; i < nx_; ++i) NV_Ith_S(y_, i) = x[i];
-        check(CVodeReInit(mem_, t, y_), "CVodeReInit");
-        check(CVodeSetStopTime(mem_, stop), "CVodeSetStopTime");
+        if (started_) before_ = add(before_, current());
+        started_ = true;
+        ++before_.restarts;
+        for (int i = 0; i < nx_; ++i) NV_Ith_S(y_.get(), i) = x[i];
+        check(CVodeReInit(mem(), t, y_.get()), "CVodeReInit");
+        check(CVodeSetStopTime(mem(), stop), "CVodeSetStopTime");
     }
 
     void advance(double tout, double* x) override {
         sunrealtype reached = 0;
-        check(CVode(mem_, tout, y_, &reached, CV_NORMAL), "CVode");
-        for (int i = 0; i < nx_; ++i) x[i] = NV_Ith_S(y_, i);
+        check(CVode(mem(), tout, y_.get(), &reached, CV_NORMAL), "CVode");
+        for (int i = 0; i < nx_; ++i) x[i] = NV_Ith_S(y_.get(), i);
     }
 
-    Statistics statistics() const override {
+    Statistics statistics() const override { return started_ ? add(before_, current()) : before_; }
+
+private:
+    void* mem() const { return mem_.get(); }
+    // CVODE's counters since the last CVodeReInit.
+    Statistics current() const {
         long steps = 0, fevals = 0, jevals = 0, etf = 0, ncf = 0;
-        CVodeGetNumSteps(mem_, &steps);
-        CVodeGetNumRhsEvals(mem_, &fevals);
-        CVodeGetNumErrTestFails(mem_, &etf);
-        CVodeGetNumNonlinSolvConvFails(mem_, &ncf);
-        if (ls_) CVodeGetNumJacEvals(mem_, &jevals);
+        CVodeGetNumSteps(mem(), &steps);
+        CVodeGetNumRhsEvals(mem(), &fevals);
+        CVodeGetNumErrTestFails(mem(), &etf);
+        CVodeGetNumNonlinSolvConvFails(mem(), &ncf);
+        if (ls_) CVodeGetNumJacEvals(mem(), &jevals);
         Statistics s;
         s.steps = steps;
         s.rhs_evals = fevals;
@@ -69,30 +69,35 @@ public:
         s.nonlinear_failures = ncf;
         return s;
     }
-
-private:
     void check(int flag, const char* call) const {
         if (flag >= 0) return;
         SolverState at;
-        CVodeGetCurrentTime(mem_, &at.t);
-        CVodeGetCurrentStep(mem_, &at.h);
-        check_flag(flag, call, CVodeGetReturnFlagName, at, f_.error);
+        CVodeGetCurrentTime(mem(), &at.t);
+        CVodeGetCurrentStep(mem(), &at.h);
+        check_flag(flag, call, CVodeGetReturnFlagName, at, f_.error, messages_.last_error);
     }
 
-    sundials::Context ctx_;
+    sundials::Context ctx_;  // first: destroyed last, after everything made from it
     const RightHandSide& f_;
     int nx_;
-    N_Vector y_ = nullptr;
-    void* mem_ = nullptr;
-    SUNMatrix A_ = nullptr;
-    SUNLinearSolver ls_ = nullptr;
-    SUNNonlinearSolver nls_ = nullptr;
+    SolverMessages messages_;
+    // Declared before the solver memory, so that CVodeFree runs first (as SUNDIALS' examples).
+    Vector y_;
+    Matrix A_;
+    LinearSolver ls_;
+    NonlinearSolver nls_;
+    Memory<CVodeFree> mem_;
+    Statistics before_;
+    bool started_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<Stepper> make_cvode_stepper(const RightHandSide& f, int nx, const SimulationOptions& o, bool bdf) {
-    return std::make_unique<CvodeStepper>(f, nx, o, bdf);
+std::unique_ptr<Stepper> make_cvode_bdf_stepper(const RightHandSide& f, int nx, const SimulationOptions& o) {
+    return std::make_unique<CvodeStepper>(f, nx, o, true);
+}
+std::unique_ptr<Stepper> make_cvode_adams_stepper(const RightHandSide& f, int nx, const SimulationOptions& o) {
+    return std::make_unique<CvodeStepper>(f, nx, o, false);
 }
 
 }  // namespace derive_runtime

@@ -22,8 +22,9 @@ struct SolverState {
 /// Throws IntegrationError if `flag` is negative. `flag_name` is the solver's
 /// *GetReturnFlagName (it returns a malloc'ed string, freed here). When the failure came from
 /// our right-hand side (`rhs_error` set), that reason is the message: the flag adds nothing.
+/// `solver_message` is the text the solver passed to its error handler, if any.
 inline void check_flag(int flag, const char* call, char* (*flag_name)(long), const SolverState& at,
-                       const std::string& rhs_error) {
+                       const std::string& rhs_error, const std::string& solver_message = "") {
     if (flag >= 0) return;
     if (!rhs_error.empty()) throw IntegrationError(std::string(call) + " stopped: " + rhs_error);
     char* name = flag_name(flag);
@@ -31,6 +32,7 @@ inline void check_flag(int flag, const char* call, char* (*flag_name)(long), con
     std::snprintf(where, sizeof where, " at t = %.9g s, step size h = %.3g s", at.t, at.h);
     std::string message = std::string(call) + " failed with " + (name ? name : "an unknown flag") + " (" +
                           std::to_string(flag) + ")" + where;
+    if (!solver_message.empty()) message += " (" + solver_message + ")";
     std::free(name);
     throw IntegrationError(message);
 }

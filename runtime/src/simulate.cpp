@@ -1,10 +1,12 @@
-// The simulation loop: segments between input discontinuities, outputs at fixed times.
+// The simulation loop: segments between input discontinuities (or controller samples),
+// outputs at fixed times; open loop from signals, closed loop from a controller.
 #include "derive_runtime/simulate.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "integration_error.hpp"
 #include "stepper.hpp"
@@ -12,154 +14,176 @@
 namespace derive_runtime {
 
 namespace {
-const std::pair<Solver, const char*> solver_table[] = {
-    {Solver::cvode_bdf, "cvode-bdf"},   {Solver::cvode_adams, "cvode-adams"}, {Solver::arkode_trbdf2, "arkode-trbdf2"},
-    {Solver::arkode_erk, "arkode-erk"}, {Solver::rk4, "rk4"},
+
+/// The most controller samples one simulation takes: each restarts the integration (~1 µs
+/// with SUNDIALS), so 1e7 samples are ~10 s of overhead alone.
+constexpr double max_control_samples = 1e7;
+
+std::string format(const char* fmt, double a, double b = 0) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, fmt, a, b);
+    return buf;
+}
+
+class SignalInputs final : public InputSource {
+public:
+    explicit SignalInputs(const std::vector<const Signal*>& signals) : signals_(signals) {}
+    void at(double t, const double*, bool left, double* u) const override {
+        for (std::size_t k = 0; k < signals_.size(); ++k) u[k] = signals_[k]->value(t, left);
+    }
+
+private:
+    const std::vector<const Signal*>& signals_;
 };
 
-std::string describe_state(const double* x, int n) {
-    std::string s = "[";
-    char buf[32];
-    for (int i = 0; i < n; ++i) {
-        std::snprintf(buf, sizeof buf, "%s%.6g", i ? ", " : "", x[i]);
-        s += buf;
+/// Zero-order hold: measure, update and compute u at each sample; hold u until the next.
+class SampledControl final : public InputSource {
+public:
+    SampledControl(Controller& c, const Measurement& m, const ModelInfo& info)
+        : c_(c), m_(m), rng_(m.seed), held_(static_cast<std::size_t>(std::max(1, info.nu))),
+          y_(static_cast<std::size_t>(info.nx())), quantize_(static_cast<std::size_t>(info.nx()), false) {
+        if (m.quantized.empty()) {
+            for (int i = 0; i < info.nq; ++i) quantize_[static_cast<std::size_t>(i)] = true;
+        } else {
+            for (int i : m.quantized) quantize_[static_cast<std::size_t>(i)] = true;
+        }
     }
-    return s + "]";
-}
-}  // namespace
+    void segment_start(double t, const double* x) override {
+        const double quantum = m_.counts_per_turn > 0 ? 2 * M_PI / m_.counts_per_turn : 0;
+        std::normal_distribution<double> noise(0.0, m_.noise > 0 ? m_.noise : 1.0);
+        for (std::size_t i = 0; i < y_.size(); ++i) {
+            double v = x[i];
+            // An encoder counts whole quanta: floor, not round (a count changes on crossing a line).
+            if (quantum > 0 && quantize_[i]) v = std::floor(v / quantum) * quantum;
+            if (m_.noise > 0) v += noise(rng_);
+            y_[i] = v;
+        }
+        c_.update(t, y_.data());
+        c_.output(t, y_.data(), held_.data());
+    }
+    void at(double, const double*, bool, double* u) const override {
+        for (std::size_t k = 0; k < held_.size(); ++k) u[k] = held_[k];
+    }
+    int mode() const override { return c_.mode(); }
 
-Solver parse_solver(const std::string& name) {
-    for (const auto& [s, n] : solver_table)
-        if (name == n) return s;
-    throw std::invalid_argument("unknown solver '" + name + "'");
+private:
+    Controller& c_;
+    const Measurement& m_;
+    std::mt19937_64 rng_;
+    std::vector<double> held_, y_;
+    std::vector<bool> quantize_;
+};
+
+/// u = k(t, x(t)) at every evaluation; the controller's own state advances at output times.
+class ContinuousControl final : public InputSource {
+public:
+    explicit ContinuousControl(Controller& c) : c_(c) {}
+    void segment_start(double t, const double* x) override { c_.update(t, x); }
+    void at(double t, const double* x, bool, double* u) const override { c_.output(t, x, u); }
+    int mode() const override { return c_.mode(); }
+
+private:
+    Controller& c_;
+};
+
+void check_options(const ModelInfo& info, const std::vector<double>& x0, const SimulationOptions& o) {
+    const int nx = info.nx();
+    if (static_cast<int>(x0.size()) != nx) throw std::invalid_argument("the initial state needs " + std::to_string(nx) + " values");
+    if (!(o.rtol > 0) || !(o.atol > 0) || !std::isfinite(o.rtol) || !std::isfinite(o.atol))
+        throw std::invalid_argument(format("tolerances must be positive and finite (rtol %g, atol %g)", o.rtol, o.atol));
+    if (!std::isfinite(o.t0) || !std::isfinite(o.t_end) || !(o.t_end > o.t0))
+        throw std::invalid_argument(format("t_end must be finite and after t0 (t0 %g s, t_end %g s)", o.t0, o.t_end));
+    if (!(o.dt_out > 0) || !std::isfinite(o.dt_out)) throw std::invalid_argument(format("dt_out must be positive (got %g s)", o.dt_out));
+    const double samples = (o.t_end - o.t0) / o.dt_out + 1;
+    if (!(samples <= max_output_samples))
+        throw std::invalid_argument(format("the output grid would have %.3g samples ((t_end - t0)/dt_out + 1); the limit is %.0f: "
+                                           "choose a larger dt_out or a shorter span",
+                                           samples, max_output_samples));
+    if (o.max_steps <= 0) throw std::invalid_argument("max_steps must be positive");
+    if (o.solver == Solver::rk4) {
+        if (!(o.step > 0) || !std::isfinite(o.step))
+            throw std::invalid_argument(format("rk4 needs a positive, finite step (--step), got %g", o.step));
+        const double steps = (o.t_end - o.t0) / o.step;
+        if (!(steps <= max_rk4_steps))
+            throw std::invalid_argument(format("rk4 at step %g s would take %.3g steps", o.step, steps) +
+                                        format("; the limit is %.0f: choose a larger step", max_rk4_steps));
+    }
+    for (double v : x0)
+        if (!std::isfinite(v)) throw std::invalid_argument("the initial state is not finite: " + describe_state(x0.data(), nx));
 }
 
-const char* solver_name(Solver s) {
-    for (const auto& [v, n] : solver_table)
-        if (v == s) return n;
-    return "?";
-}
+/// Time k of a grid of spacing dt from t0. When 1/dt is an integer n (0.01, 0.001, ...),
+/// t0 + k/n: the correctly rounded k/n prints as the decimal it is (0.03, not 0.029999...),
+/// and grids of different spacings (outputs, samples) meet exactly where they should.
+struct Grid {
+    double t0, dt, n;
+    bool per_second;
+    Grid(double start, double spacing) : t0(start), dt(spacing), n(std::round(1 / spacing)) {
+        per_second = n >= 1 && std::fabs(1 / dt - n) <= 1e-9 * n;
+    }
+    double operator()(long k) const { return t0 + (per_second ? static_cast<double>(k) / n : static_cast<double>(k) * dt); }
+};
 
-std::vector<std::string> solver_names() {
-    std::vector<std::string> out;
-    for (const auto& entry : solver_table) out.emplace_back(entry.second);
+/// Output times t0 + k·dt_out and t_end.
+std::vector<double> output_times(const SimulationOptions& o) {
+    std::vector<double> out;
+    const Grid grid(o.t0, o.dt_out);
+    for (long k = 0;; ++k) {
+        double t = grid(k);
+        if (t > o.t_end - 1e-12 * o.dt_out) break;
+        out.push_back(t);
+    }
+    out.push_back(o.t_end);
     return out;
 }
 
-int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    return (*f)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
-}
-
-int sundials_jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    // SUNDenseMatrix stores column-major with leading dimension = rows: the generated layout.
-    return f->jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(J)) ? 0 : -1;
-}
-
-bool RightHandSide::operator()(double t, const double* x, double* dx) const {
-    evaluate(t, x, dx);
-    return finite(t, x, dx, "right-hand side");
-}
-
-bool RightHandSide::finite(double t, const double* x, const double* dx, const char* what) const {
-    const int nx = model->info().nx();
-    for (int i = 0; i < nx; ++i)
-        if (!std::isfinite(dx[i]) || !std::isfinite(x[i])) {
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "non-finite %s at t = %.9g s", what, t);
-            error = std::string(buf) + " (state " + describe_state(x, nx) + ", derivative " + describe_state(dx, nx) + ")";
-            return false;
-        }
-    return true;
-}
-
-bool RightHandSide::jacobian(double t, const double* x, double* A) const {
-    const int nx = model->info().nx();
-    inputs_at(t, u.data());
-    model->rhs_jacobian(x, u.data(), A, B.data());
-    for (int i = 0; i < nx * nx; ++i)
-        if (!std::isfinite(A[i])) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "non-finite Jacobian at t = %.9g s", t);
-            error = std::string(buf) + " (state " + describe_state(x, nx) + ")";
-            return false;
-        }
-    return true;
-}
-
-SimulationResult simulate(const Model& model, const std::vector<double>& x0, const std::vector<const Signal*>& inputs,
-                          const SimulationOptions& o) {
+SimulationResult integrate(const Model& model, const std::vector<double>& x0, InputSource& source, std::vector<double> breaks,
+                           const std::vector<double>& outputs, const SimulationOptions& o, bool record_mode) {
     const ModelInfo& info = model.info();
     const int nx = info.nx();
-    if (static_cast<int>(x0.size()) != nx) throw std::invalid_argument("the initial state needs " + std::to_string(nx) + " values");
-    if (static_cast<int>(inputs.size()) != info.nu)
-        throw std::invalid_argument("the model has " + std::to_string(info.nu) + " inputs, got " + std::to_string(inputs.size()) + " signals");
-    if (!(o.rtol > 0) || !(o.atol > 0) || !std::isfinite(o.rtol) || !std::isfinite(o.atol))
-        throw std::invalid_argument("tolerances must be positive and finite (rtol " + std::to_string(o.rtol) + ", atol " +
-                                    std::to_string(o.atol) + ")");
-    if (!(o.t_end > o.t0) || !std::isfinite(o.t_end)) throw std::invalid_argument("t_end must be finite and after t0");
-    if (!(o.dt_out > 0) || !std::isfinite(o.dt_out)) throw std::invalid_argument("dt_out must be positive");
-    if (o.max_steps <= 0) throw std::invalid_argument("max_steps must be positive");
-    for (double v : x0)
-        if (!std::isfinite(v)) throw std::invalid_argument("the initial state is not finite: " + describe_state(x0.data(), nx));
-
     RightHandSide f;
     f.model = &model;
-    f.inputs = &inputs;
-    f.u.resize(std::max(1, info.nu));
-    f.B.resize(static_cast<std::size_t>(nx) * std::max(1, info.nu));
+    f.inputs = &source;
+    f.u.resize(static_cast<std::size_t>(std::max(1, info.nu)));
+    f.B.resize(static_cast<std::size_t>(nx) * static_cast<std::size_t>(std::max(1, info.nu)));
 
-    // Output times t0 + k·dt_out computed by multiplication (no drift), and t_end.
-    std::vector<double> outputs;
-    for (long k = 0;; ++k) {
-        double t = o.t0 + static_cast<double>(k) * o.dt_out;
-        if (t > o.t_end - 1e-12 * o.dt_out) break;
-        outputs.push_back(t);
-    }
-    outputs.push_back(o.t_end);
-    std::vector<double> breaks;
-    for (const Signal* s : inputs)
-        for (double t : s->discontinuities(o.t0, o.t_end)) breaks.push_back(t);
     std::sort(breaks.begin(), breaks.end());
     breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
     breaks.push_back(o.t_end);
 
     SimulationResult result;
+    std::vector<double> u(static_cast<std::size_t>(std::max(1, info.nu)));
     auto record = [&](double t, const std::vector<double>& x) {
         result.trajectory.t.push_back(t);
         result.trajectory.x.push_back(x);
-        std::vector<double> u(info.nu);
-        for (int k = 0; k < info.nu; ++k) u[k] = inputs[k]->value(t);
-        result.trajectory.u.push_back(u);
+        source.at(t, x.data(), false, u.data());
+        result.trajectory.u.emplace_back(u.begin(), u.begin() + info.nu);
+        if (record_mode) result.trajectory.mode.push_back(source.mode());
     };
 
     auto start = std::chrono::steady_clock::now();
-    std::unique_ptr<Stepper> stepper;
-    switch (o.solver) {
-        case Solver::cvode_bdf: stepper = make_cvode_stepper(f, nx, o, true); break;
-        case Solver::cvode_adams: stepper = make_cvode_stepper(f, nx, o, false); break;
-        case Solver::arkode_trbdf2: stepper = make_arkode_stepper(f, nx, o, true); break;
-        case Solver::arkode_erk: stepper = make_arkode_stepper(f, nx, o, false); break;
-        case Solver::rk4: stepper = make_rk4_stepper(f, nx, o); break;
-    }
-    std::vector<double> x = x0;
-    record(o.t0, x);
-    std::size_t next_output = 1;
+    std::unique_ptr<Stepper> stepper = solver_entry(o.solver).make(f, nx, o);
+    std::vector<double> x = x0, at(static_cast<std::size_t>(nx));
+    std::size_t next_output = 0;
     double t = o.t0;
     try {
         for (double segment_end : breaks) {
             if (segment_end <= t) continue;
             f.segment_end = segment_end;
+            source.segment_start(t, x.data());
             stepper->restart(t, x.data(), segment_end);
-            while (next_output < outputs.size() && outputs[next_output] <= segment_end) {
-                stepper->advance(outputs[next_output], x.data());
-                record(outputs[next_output], x);
-                ++next_output;
+            for (; next_output < outputs.size() && outputs[next_output] < segment_end; ++next_output) {
+                if (outputs[next_output] > t) {
+                    stepper->advance(outputs[next_output], at.data());
+                } else {
+                    at = x;
+                }
+                record(outputs[next_output], at);
             }
-            if (result.trajectory.t.back() < segment_end) stepper->advance(segment_end, x.data());
+            stepper->advance(segment_end, x.data());
             t = segment_end;
         }
+        if (next_output < outputs.size()) record(outputs[next_output], x);
     } catch (const IntegrationError& e) {
         result.complete = false;
         result.error = e.what();
@@ -167,6 +191,60 @@ SimulationResult simulate(const Model& model, const std::vector<double>& x0, con
     result.stats = stepper->statistics();
     result.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
+}
+
+}  // namespace
+
+SimulationResult simulate(const Model& model, const std::vector<double>& x0, const std::vector<const Signal*>& inputs,
+                          const SimulationOptions& o) {
+    const ModelInfo& info = model.info();
+    if (static_cast<int>(inputs.size()) != info.nu)
+        throw std::invalid_argument("the model has " + std::to_string(info.nu) + " inputs, got " + std::to_string(inputs.size()) + " signals");
+    check_options(info, x0, o);
+    std::vector<double> breaks;
+    for (const Signal* s : inputs)
+        for (double t : s->discontinuities(o.t0, o.t_end)) breaks.push_back(t);
+    SignalInputs source(inputs);
+    return integrate(model, x0, source, breaks, output_times(o), o, false);
+}
+
+SimulationResult simulate(const Model& model, const std::vector<double>& x0, Controller& controller, const SimulationOptions& o,
+                          const ControlOptions& c) {
+    const ModelInfo& info = model.info();
+    check_options(info, x0, o);
+    const Measurement& m = c.measurement;
+    if (!(c.sample_period >= 0) || !std::isfinite(c.sample_period))
+        throw std::invalid_argument(format("the sample period must be positive, or 0 for continuous control (got %g s)", c.sample_period));
+    if (!(m.counts_per_turn >= 0) || !std::isfinite(m.counts_per_turn))
+        throw std::invalid_argument(format("counts per turn must be positive, or 0 for no quantization (got %g)", m.counts_per_turn));
+    if (!(m.noise >= 0) || !std::isfinite(m.noise))
+        throw std::invalid_argument(format("the measurement noise must be a standard deviation >= 0 (got %g)", m.noise));
+    for (int i : m.quantized)
+        if (i < 0 || i >= info.nx())
+            throw std::invalid_argument("quantized state index " + std::to_string(i) + " is not in 0.." + std::to_string(info.nx() - 1));
+    const std::vector<double> outputs = output_times(o);
+    std::vector<double> breaks;
+    if (c.sample_period > 0) {
+        const double samples = (o.t_end - o.t0) / c.sample_period;
+        if (!(samples <= max_control_samples))
+            throw std::invalid_argument(format("sampling every %g s would take %.3g samples", c.sample_period, samples) +
+                                        format("; the limit is %.0f: choose a longer sample period or a shorter span",
+                                               max_control_samples));
+        const Grid grid(o.t0, c.sample_period);
+        for (long k = 1;; ++k) {
+            double ts = grid(k);
+            if (ts >= o.t_end - 1e-12 * c.sample_period) break;
+            breaks.push_back(ts);
+        }
+        SampledControl source(controller, m, info);
+        return integrate(model, x0, source, breaks, outputs, o, true);
+    }
+    if (m.noise > 0 || m.counts_per_turn > 0)
+        throw std::invalid_argument("measurement noise and quantization need a sample period: with continuous control u would jump "
+                                    "inside the integrator's steps");
+    breaks.assign(outputs.begin() + 1, outputs.end() - 1);
+    ContinuousControl source(controller);
+    return integrate(model, x0, source, breaks, outputs, o, true);
 }
 
 }  // namespace derive_runtime

@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "derive_runtime/rk4.hpp"
-#include "derive_runtime/signals.hpp"
+#include <stdexcept>
 
 namespace derive_runtime {
 
@@ -16,8 +15,16 @@ struct ModelInfo {
     std::string name;
     int nq = 0, nu = 0;
     std::vector<std::string> coordinates, inputs, parameters;
+    /// The unit of each parameter as the model file states it ("kg", "m", "kg*m^2", ...), in
+    /// `parameters` order; empty when the model did not provide them.
+    std::vector<std::string> parameter_units;
     int nx() const { return 2 * nq; }
 };
+
+/// The model file's rule for a parameter value: a parameter in kg or m (a mass, a length) must
+/// be positive. Returns the reason it is refused ("" if it is fine). NaN and other values of
+/// other units pass: they are how tests force failures inside the integration.
+std::string parameter_value_problem(const ModelInfo& info, const std::string& name, double value);
 
 class Model {
 public:
@@ -32,21 +39,22 @@ public:
     virtual double potential_energy(const double* x) const = 0;
     /// Sets a parameter by name; false if the model has no such parameter.
     virtual bool set_parameter(const std::string& name, double value) = 0;
+    /// The parameter's value; throws std::invalid_argument naming the valid ones if there is
+    /// no such parameter.
     virtual double parameter(const std::string& name) const = 0;
     virtual std::unique_ptr<Model> clone() const = 0;
-    /// `steps` RK4 steps of size h from (t, x), inputs sampled at every stage time (from the
-    /// left at `segment_end`). Compiled against the generated code, so no virtual call per
-    /// stage. Returns the number of steps completed; fewer than `steps` if a step produced a
-    /// non-finite state (x is then the last finite state).
-    virtual long rk4_steps(double t, double h, long steps, const std::vector<const Signal*>& inputs, double segment_end,
-                           double* x) const = 0;
 };
+
+/// The message for an unknown parameter: "unknown parameter 'x' of model; valid: a, b".
+std::string unknown_parameter_message(const ModelInfo& info, const std::string& name);
 
 /// Adapts the struct made by DERIVE_API(ns) (see generated_api.hpp).
 template <class Api>
 class GeneratedModel final : public Model {
 public:
-    GeneratedModel() {
+    /// `units`: the parameters' units in parameter order (see ModelInfo::parameter_units).
+    explicit GeneratedModel(std::vector<std::string> units = {}) {
+        info_.parameter_units = std::move(units);
         info_.name = Api::name;
         info_.nq = Api::nq;
         info_.nu = Api::nu;
@@ -69,40 +77,13 @@ public:
     }
     double parameter(const std::string& name) const override {
         double* slot = const_cast<GeneratedModel*>(this)->find(name);
-        return slot ? *slot : 0.0;
+        if (!slot) throw std::invalid_argument(unknown_parameter_message(info_, name));
+        return *slot;
     }
     std::unique_ptr<Model> clone() const override { return std::make_unique<GeneratedModel>(*this); }
 
-    long rk4_steps(double t, double h, long steps, const std::vector<const Signal*>& inputs, double segment_end,
-                   double* x) const override {
-        constexpr int n = Api::nx, nu = Api::nu > 0 ? Api::nu : 1;
-        double k1[n], k2[n], k3[n], k4[n], y[n], next[n], u[nu] = {};
-        auto sample = [&](double at) {
-            for (int j = 0; j < Api::nu; ++j) u[j] = inputs[static_cast<std::size_t>(j)]->value(at, at >= segment_end);
-        };
-        for (long k = 0; k < steps; ++k) {
-            const double s = t + static_cast<double>(k) * h;
-            sample(s);
-            Api::rhs(p_, x, u, k1);
-            for (int i = 0; i < n; ++i) y[i] = x[i] + h / 2 * k1[i];
-            sample(s + h / 2);
-            Api::rhs(p_, y, u, k2);
-            for (int i = 0; i < n; ++i) y[i] = x[i] + h / 2 * k2[i];
-            Api::rhs(p_, y, u, k3);
-            for (int i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
-            sample(s + h);
-            Api::rhs(p_, y, u, k4);
-            bool finite = true;
-            for (int i = 0; i < n; ++i) {
-                next[i] = x[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-                finite = finite && std::isfinite(next[i]);
-            }
-            if (!finite) return k;
-            for (int i = 0; i < n; ++i) x[i] = next[i];
-        }
-        return steps;
-    }
     typename Api::template Params<double>& params() { return p_; }
+    const typename Api::template Params<double>& params() const { return p_; }
 
 private:
     double* find(const std::string& name) {

@@ -1,0 +1,104 @@
+// The control example's figures: time plots with the mode switches, robustness overlay, and
+// snapshots of the machine from above and from the side.
+#include "plots.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "../common/plotting.hpp"
+#include "rig.hpp"
+
+namespace furuta_control {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+}
+
+void write_control_figures(const std::string& dir, const derive_runtime::Model& rig, const derive_runtime::Trajectory& tr,
+                           double v_max, const std::vector<LabelledRun>& variants, const std::string& raw_title) {
+    using examples::wrap_angle;
+    const std::string title = examples::gnuplot_text(raw_title);
+    examples::make_folders(dir + "/data");
+    char line[256];
+    std::string traj = "# t theta0 theta1_wrapped dtheta0 dtheta1 V mode E\n", switches;
+    for (std::size_t k = 0; k < tr.t.size(); ++k) {
+        const auto& x = tr.x[k];
+        // A blank line where the wrapped angle jumps, so no line is drawn across the seam.
+        if (k > 0 && std::fabs(wrap_angle(x[1]) - wrap_angle(tr.x[k - 1][1])) > pi) traj += "\n";
+        std::snprintf(line, sizeof line, "%.9g %.9g %.9g %.9g %.9g %.9g %d %.9g\n", tr.t[k], x[0], wrap_angle(x[1]), x[2], x[3],
+                      tr.u[k][0], tr.mode[k], pendulum_energy(rig, x.data()));
+        traj += line;
+        if (k > 0 && tr.mode[k] != tr.mode[k - 1]) {
+            std::snprintf(line, sizeof line, "%.9g %d\n", tr.t[k], tr.mode[k]);
+            switches += line;
+        }
+    }
+    examples::write_text(dir + "/data/control.dat", traj);
+    std::string runs;
+    for (const auto& v : variants) {
+        runs += "# " + v.label + "\n";
+        for (std::size_t k = 0; k < v.trajectory.t.size(); ++k) {
+            if (k > 0 && std::fabs(wrap_angle(v.trajectory.x[k][1]) - wrap_angle(v.trajectory.x[k - 1][1])) > pi) runs += "\n";
+            std::snprintf(line, sizeof line, "%.9g %.9g %.9g\n", v.trajectory.t[k], wrap_angle(v.trajectory.x[k][1]), v.trajectory.x[k][3]);
+            runs += line;
+        }
+        runs += "\n\n";
+    }
+    examples::write_text(dir + "/data/robustness.dat", runs);
+
+    // The mode switches as vertical lines with a label, on every time plot.
+    std::ostringstream marks;
+    {
+        std::istringstream in(switches);
+        double t;
+        int mode;
+        int n = 0;
+        while (in >> t >> mode) {
+            marks << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead dt 3 lw 1.5 lc rgb '#8e44ad'\n";
+            if (n++ < 6)
+                marks << "set label '" << (mode == 1 ? "LQR" : "swing-up") << "' at " << t << ", graph 0.95 offset 0.5,0 tc rgb '#8e44ad'\n";
+        }
+    }
+    std::ostringstream gp;
+    gp << "# Written by furuta_control: its figures from data/*.dat.\n"
+       << "set terminal pngcairo size 1000,620 enhanced font 'DejaVu Sans,12'\nset grid\n"
+       << "set key top right box opaque\nset xlabel 't [s]'\n";
+    gp << "set output 'control_angles.png'\nset title 'Swing-up and balance: angles — " << title << "'\n"
+       << "set ylabel 'angle [rad]'\n" << marks.str() << examples::pi_tics("y", -pi, pi)
+       << "set yrange [-3.4:3.4]\n"
+       << "plot 'data/control.dat' using 1:3 with lines lw 2 lc rgb '#1f4e9c' title 'pendulum {/Symbol q}_1, wrapped (0 upright)', "
+       << "'' using 1:2 with lines lw 2 lc rgb '#e67e22' title 'arm {/Symbol q}_0'\n"
+       << "set yrange [*:*]\nset format y '%g'\nset ytics autofreq\n";
+    gp << "set output 'control_voltage.png'\nset title 'Motor voltage (saturated at ±" << v_max << " V)'\nset ylabel 'V [V]'\n"
+       << "set yrange [" << -1.25 * v_max << ":" << 1.25 * v_max << "]\n"
+       << "plot 'data/control.dat' using 1:6 with lines lw 1.5 lc rgb '#1f4e9c' title 'V', " << v_max
+       << " with lines dt 2 lc rgb '#c0392b' title 'limit', " << -v_max << " with lines dt 2 lc rgb '#c0392b' notitle\n"
+       << "set yrange [*:*]\n";
+    gp << "set output 'control_energy.png'\nset title 'Pendulum energy against the swing-up target (0: upright at rest)'\n"
+       << "set ylabel 'E [J]'\n"
+       << "plot 'data/control.dat' using 1:8 with lines lw 2 lc rgb '#1f4e9c' title 'E = ½ (I_1 + m_1 l_1^2) d{/Symbol q}_1/dt^2 + m_1 g l_1 (cos {/Symbol q}_1 - 1)', "
+       << "0 with lines dt 2 lw 1.5 lc rgb '#27ae60' title 'target (upright at rest)'\n";
+    gp << "unset arrow\nunset label\n";
+    // Robustness: every run's θ1, over the whole span and zoomed on the last seconds.
+    auto curves = [&](const std::string& fixed_title) {
+        std::string out;
+        for (std::size_t i = 0; i < variants.size(); ++i)
+            out += (i ? ", " : "") + std::string("'data/robustness.dat' index ") + std::to_string(i) + " using 1:2 with lines lw " +
+                   (i == 0 ? "3" : "1.5") + " " + (fixed_title.empty() ? "title '" + examples::gnuplot_text(variants[i].label) + "'" : fixed_title);
+        return out;
+    };
+    gp << "set output 'control_robustness.png'\nset terminal pngcairo size 1000,900 enhanced font 'DejaVu Sans,12'\n"
+       << "set multiplot layout 2,1 title 'Robustness: plant parameters off by ±20 %, and a 500 Hz controller with 2048-count encoders'\n"
+       << "set title 'pendulum angle {/Symbol q}_1 (wrapped), all runs'\nset ylabel '{/Symbol q}_1 [rad]'\nset key off\n"
+       << examples::pi_tics("y", -pi, pi) << "set yrange [-3.4:3.4]\n"
+       << "plot " << curves("notitle") << "\n"
+       << "set title 'after the catch: |{/Symbol q}_1| must stay below 0.05 rad over the last 2 s'\nset format y '%g'\nset ytics autofreq\n"
+       << "set yrange [-0.06:0.06]\nset xrange [2:*]\nset key outside right box opaque\n"
+       << "plot " << curves("") << ", 0.05 with lines dt 2 lc rgb 'black' title 'limit', -0.05 with lines dt 2 lc rgb 'black' notitle\n"
+       << "unset multiplot\nset xrange [*:*]\nset yrange [*:*]\n";
+    examples::write_text(dir + "/data/plots.gp", gp.str());
+    examples::run_gnuplot(dir, gp.str(), "data/gnuplot.log");
+}
+
+}  // namespace furuta_control
