@@ -6,6 +6,7 @@ add_library(derive_runtime STATIC
   src/simulate.cpp
   src/solvers.cpp
   src/model.cpp
+  src/sundials_support.cpp
   src/cvode_stepper.cpp
   src/arkode_stepper.cpp
   src/rk4_stepper.cpp

@@ -1,10 +1,8 @@
-// The one table of solvers, the shared right-hand side, and the SUNDIALS callbacks.
+// The one table of solvers, and the right-hand side every stepper integrates.
 #include <cmath>
 #include <cstdio>
 
-#include <sunmatrix/sunmatrix_dense.h>
-
-#include "sundials_support.hpp"
+#include "stepper.hpp"
 
 namespace derive_runtime {
 
@@ -92,29 +90,4 @@ bool RightHandSide::jacobian(double t, const double* x, double* A) const {
     return true;
 }
 
-namespace sundials_support {
-
-void error_handler(int error_code, const char* module, const char* function, char* message, void* data) {
-    auto* m = static_cast<SolverMessages*>(data);
-    std::string text = std::string(module ? module : "SUNDIALS") + " " + (function ? function : "") + ": " + (message ? message : "");
-    if (error_code > 0) {  // a warning: the run goes on; a later failure reports itself
-        ++m->warnings;
-        m->last_warning = text;
-    } else {
-        m->last_error = text;
-    }
-}
-
-int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    return (*f)(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
-}
-
-int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
-    const auto* f = static_cast<const RightHandSide*>(data);
-    // SUNDenseMatrix stores column-major with leading dimension = rows: the generated layout.
-    return f->jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(J)) ? 0 : -1;
-}
-
-}  // namespace sundials_support
 }  // namespace derive_runtime
