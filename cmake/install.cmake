@@ -7,7 +7,7 @@ include(CMakePackageConfigHelpers)
 set(DERIVE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/derive")
 set(DERIVE_INSTALL_PYTHONDIR "${CMAKE_INSTALL_DATADIR}/derive/python")
 
-if(TARGET derive AND NOT DERIVE_BUILD_FUZZERS)
+if(TARGET derive)
   install(TARGETS derive EXPORT deriveTargets RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
 # derive_warnings goes along because the static runtime names it (link-only, it adds nothing).

@@ -4,20 +4,24 @@
 # with find_package, one that adds it as a subproject, and one that runs a copy of the binary
 # as a host tool. Each generates its own model's header and runs a simulation of it.
 set(packaging_dir ${CMAKE_CURRENT_BINARY_DIR}/packaging)
-set(packaging_args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${packaging_dir}/prefix
-    -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=Release)
-if(DERIVE_BUILD_PYTHON)
-  list(APPEND packaging_args -DPYTHON=${Python_EXECUTABLE})
+# Not in sanitizer builds: the installed runtime would need the sanitizer runtime in every
+# outside project that links it; what these tests check does not depend on instrumentation.
+if(NOT DERIVE_SANITIZE)
+  set(packaging_args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${packaging_dir}/prefix
+      -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=Release)
+  if(DERIVE_BUILD_PYTHON)
+    list(APPEND packaging_args -DPYTHON=${Python_EXECUTABLE})
+  endif()
+  add_test(NAME "packaging: cmake --install into a prefix"
+           COMMAND ${CMAKE_COMMAND} -DSTEP=install ${packaging_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_packaging.cmake)
+  set_tests_properties("packaging: cmake --install into a prefix" PROPERTIES FIXTURES_SETUP derive_prefix)
+  foreach(use installed subproject host_tool)
+    set(name "packaging: outside project, derive ${use}")
+    add_test(NAME "${name}" COMMAND ${CMAKE_COMMAND} -DSTEP=${use} -DWORK_DIR=${packaging_dir}/${use} ${packaging_args}
+                                    -P ${CMAKE_CURRENT_SOURCE_DIR}/test_packaging.cmake)
+    set_tests_properties("${name}" PROPERTIES FIXTURES_REQUIRED derive_prefix)
+  endforeach()
 endif()
-add_test(NAME "packaging: cmake --install into a prefix"
-         COMMAND ${CMAKE_COMMAND} -DSTEP=install ${packaging_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_packaging.cmake)
-set_tests_properties("packaging: cmake --install into a prefix" PROPERTIES FIXTURES_SETUP derive_prefix)
-foreach(use installed subproject host_tool)
-  set(name "packaging: outside project, derive ${use}")
-  add_test(NAME "${name}" COMMAND ${CMAKE_COMMAND} -DSTEP=${use} -DWORK_DIR=${packaging_dir}/${use} ${packaging_args}
-                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/test_packaging.cmake)
-  set_tests_properties("${name}" PROPERTIES FIXTURES_REQUIRED derive_prefix)
-endforeach()
 
 # The Python modules (python/module.cpp, one a model of derive/models): pytest, with reference
 # programs compiled from the same generated headers, and the paper's experiment program.
