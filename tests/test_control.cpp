@@ -2,7 +2,10 @@
 // furuta_control's requirements (balanced, robust to ±20 %, at 500 Hz with an encoder).
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -191,6 +194,22 @@ TEST_CASE("furuta_control as a user runs it: CSV columns, figures, bad input") {
         CHECK(bad.status == 2);
         CHECK(bad.out.find(message) != std::string::npos);
     }
+    // Figures, into a folder whose name a shell would misread.
+    const std::string plots = dir + "/plots $(touch INJECTED) 'x";
+    ::setenv("CONTROL_PLOTS", plots.c_str(), 1);
+    auto fig = test_support::run("cd '" + dir + "' && " + exe + " --plots \"$CONTROL_PLOTS\"");
+    INFO(fig.out);
+    CHECK(fig.status == 0);
+    for (const char* f : {"control_angles.png", "control_voltage.png", "control_energy.png", "control_robustness.png",
+                          "control_snapshots.png"})
+        CHECK(test_support::read_file(plots + "/" + f).rfind("\x89PNG", 0) == 0);
+    CHECK(test_support::read_file(plots + "/control_animation.gif").rfind("GIF89a", 0) == 0);
+    struct stat st;
+    CHECK(::stat((dir + "/INJECTED").c_str(), &st) != 0);  // touch would have created it
+    // Every robustness run of the figure balances, as the tests above require.
+    CHECK(fig.out.find("NOT balanced") == std::string::npos);
+    CHECK(fig.out.find("500 Hz, 2048-count encoders    balanced") != std::string::npos);
+
     // Not balanced (too weak a motor to swing up): ran, exit 5.
     auto weak = test_support::run(exe + " --t-end 3 --v-max 1");
     CHECK(weak.status == 5);

@@ -173,7 +173,8 @@ int main(int argc, char** argv) {
                 variants.push_back({v.label, r.trajectory});
             }
             write_control_figures(plots, *plant, nominal.trajectory, settings.v_max, variants, "furuta_full + motor + friction");
-            std::printf("figures written to %s/ (control_angles, control_voltage, control_energy, control_robustness)\n",
+            std::printf("figures written to %s/ (control_angles, control_voltage, control_energy, control_robustness, "
+                        "control_snapshots; control_animation.gif)\n",
                         plots.c_str());
         }
     } catch (const std::exception& err) {

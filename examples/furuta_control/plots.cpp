@@ -97,6 +97,66 @@ void write_control_figures(const std::string& dir, const derive_runtime::Model& 
        << "set yrange [-0.06:0.06]\nset xrange [2:*]\nset key outside right box opaque\n"
        << "plot " << curves("") << ", 0.05 with lines dt 2 lc rgb 'black' title 'limit', -0.05 with lines dt 2 lc rgb 'black' notitle\n"
        << "unset multiplot\nset xrange [*:*]\nset yrange [*:*]\n";
+    // The machine seen from above and from beside the arm: snapshots (a PNG strip) and an
+    // animated GIF, from the geometry of furuta_full (arm L0 along θ0; pendulum of length L1
+    // from the arm's tip, its tip at [L0 cθ0 − L1 sθ1 sθ0, L0 sθ0 + L1 sθ1 cθ0, L1 cθ1]).
+    {
+        const double L0 = rig.parameter("L0"), L1 = rig.parameter("L1");
+        auto frame = [&](std::size_t k) {
+            const double a = tr.x[k][0], b = tr.x[k][1];
+            const double hx = L0 * std::cos(a), hy = L0 * std::sin(a);
+            const double px = hx - L1 * std::sin(b) * std::sin(a), py = hy + L1 * std::sin(b) * std::cos(a);
+            std::ostringstream f;
+            // index blocks: top view (arm, pendulum), side view (pendulum in its plane).
+            // Two blank lines end a block (gnuplot's index).
+            f << "0 0\n" << hx << " " << hy << "\n\n\n" << hx << " " << hy << "\n" << px << " " << py << "\n\n\n"
+              << "0 0\n" << L1 * std::sin(b) << " " << L1 * std::cos(b) << "\n\n\n";
+            return f.str();
+        };
+        std::string frames;
+        std::vector<std::size_t> picks;
+        const double span = tr.t.back() - tr.t.front();
+        for (std::size_t k = 0, n = 0; k < tr.t.size(); ++k)
+            if (tr.t[k] >= tr.t.front() + span * static_cast<double>(n) / 200.0 || k + 1 == tr.t.size()) {
+                picks.push_back(k);
+                ++n;
+            }
+        for (std::size_t k : picks) frames += frame(k);
+        examples::write_text(dir + "/data/frames.dat", frames);
+        // The strip: 6 moments of the swing-up and the catch, each from above and from the side.
+        std::vector<std::size_t> strip;
+        const double moments[] = {0.0, 0.25, 0.5, 0.75, 1.0, 2.0};
+        for (double m : moments) {
+            std::size_t best = 0;
+            for (std::size_t i = 0; i < picks.size(); ++i)
+                if (std::fabs(tr.t[picks[i]] - m) < std::fabs(tr.t[picks[best]] - m)) best = i;
+            strip.push_back(best);
+        }
+        const double r = L0 + L1 + 0.02;
+        gp << "set terminal pngcairo size 1400,520 enhanced font 'DejaVu Sans,11'\nset output 'control_snapshots.png'\n"
+           << "set multiplot layout 2," << strip.size() << " title 'The machine during the swing-up: from above (arm blue, pendulum red) and "
+              "from beside the arm (pendulum in its plane; up is upright)'\n"
+           << "unset key\nunset xlabel\nunset ylabel\nset size ratio -1\nset format x ''\nset format y ''\nset grid\n";
+        for (std::size_t i : strip)
+            gp << "set title 't = " << tr.t[picks[i]] << " s'\nset xrange [" << -r << ":" << r << "]\nset yrange [" << -r << ":" << r << "]\n"
+               << "plot 'data/frames.dat' index " << 3 * i << " with linespoints lw 4 pt 7 lc rgb '#1f4e9c', '' index " << 3 * i + 1
+               << " with linespoints lw 3 pt 7 lc rgb '#c0392b'\n";
+        for (std::size_t i : strip)
+            gp << "set title ''\nset xrange [" << -1.2 * L1 << ":" << 1.2 * L1 << "]\nset yrange [" << -1.2 * L1 << ":" << 1.2 * L1 << "]\n"
+               << "plot 'data/frames.dat' index " << 3 * i + 2 << " with linespoints lw 3 pt 7 lc rgb '#c0392b'\n";
+        gp << "unset multiplot\n";
+        // The animation: 200 frames over the run (20 per simulated second over 10 s), in real time.
+        gp << "set terminal gif animate delay " << std::max(1, static_cast<int>(std::lround(span / 200 * 100))) << " size 760,360\n"
+           << "set output 'control_animation.gif'\n"
+           << "do for [i=0:" << picks.size() - 1 << "] {\n"
+           << "  set multiplot layout 1,2 title sprintf('furuta\\_control: swing-up and balance, from above and from the side')\n"
+           << "  set title 'from above'\nset xrange [" << -r << ":" << r << "]\nset yrange [" << -r << ":" << r << "]\n"
+           << "  plot 'data/frames.dat' index 3*i with linespoints lw 4 pt 7 lc rgb '#1f4e9c', '' index 3*i+1 with linespoints lw 3 pt 7 lc rgb '#c0392b'\n"
+           << "  set title 'from beside the arm'\nset xrange [" << -1.2 * L1 << ":" << 1.2 * L1 << "]\nset yrange [" << -1.2 * L1 << ":"
+           << 1.2 * L1 << "]\n"
+           << "  plot 'data/frames.dat' index 3*i+2 with linespoints lw 3 pt 7 lc rgb '#c0392b'\n"
+           << "  unset multiplot\n}\nset output\n";
+    }
     examples::write_text(dir + "/data/plots.gp", gp.str());
     examples::run_gnuplot(dir, gp.str(), "data/gnuplot.log");
 }
