@@ -60,7 +60,13 @@ public:
             throw py::type_error(expected + " and real numbers, got a string");
         // numpy.asarray first, so that the element type can be checked before any cast: a
         // complex, string or object array is a type error, not a silent conversion.
-        py::array raw = py::module_::import("numpy").attr("asarray")(object);
+        py::array raw;
+        try {
+            raw = py::module_::import("numpy").attr("asarray")(object);
+        } catch (py::error_already_set& e) {  // ragged lists, objects NumPy cannot read
+            if (e.matches(PyExc_ValueError)) throw py::value_error(expected + ": " + e.what());
+            throw py::type_error(expected + ": " + e.what());
+        }
         char kind = raw.dtype().kind();
         if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'b')
             throw py::type_error(expected + " and real numbers, got dtype " + std::string(py::str(raw.dtype())));

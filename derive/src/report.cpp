@@ -95,7 +95,7 @@ public:
             bool negative = coefficient(t).is_negative();
             std::string body = print(negative ? GiNaC::ex(-t) : t, 1);
             std::string op = negative ? "<mo>−</mo>" : first ? "" : "<mo>+</mo>";
-            std::string term = marked[i] ? op + "<mrow class=\"" + mark_class + "\">" + body + "</mrow>" : op + body;
+            std::string term = marked[i] ? "<mrow class=\"" + mark_class + "\">" + op + body + "</mrow>" : op + body;
             out += stacked ? "<mtr><mtd><mrow>" + term + "</mrow></mtd></mtr>" : term;
             first = false;
         }

@@ -112,6 +112,8 @@ def test_lists_ints_and_float32_are_accepted(furuta):
     (lambda m: m.gravity([0.0, np.nan]), r"q contains NaN or Inf"),
     (lambda m: m.rhs([0, 0, np.inf, 0]), r"x contains NaN or Inf"),
     (lambda m: m.Params(m1=float("nan")), r"parameter m1 must be finite"),
+    (lambda m: m.mass_matrix([[0.0, 1.0], [2.0]]), r"q must have shape \(2,\) or \(N, 2\): .*inhomogeneous"),
+    (lambda m: m.rhs_jacobian(np.zeros((5, 4)), np.zeros((6, 1))), r"u has 6 states but x has 5"),
 ])
 def test_bad_values_raise_value_error_with_the_expected_shape(furuta, call, message):
     with pytest.raises(ValueError, match=message):
