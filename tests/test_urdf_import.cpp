@@ -180,6 +180,14 @@ TEST_CASE("document order, not urdfdom's alphabetical maps; literals, limits, re
     CHECK(f.model_toml.find("nowhere") == std::string::npos);
 }
 
+TEST_CASE("a UTF-8 byte order mark and a DOCTYPE are XML, not errors") {
+    std::string text = read_file(data("tilted arm.urdf"));
+    derive::UrdfImport plain = derive::import_urdf_text(text, "a.urdf");
+    CHECK(derive::import_urdf_text("\xEF\xBB\xBF" + text, "a.urdf").model_toml == plain.model_toml);
+    CHECK(derive::import_urdf_text("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE robot>\n" + text, "a.urdf")
+              .coordinates == 1);
+}
+
 TEST_CASE("a robot without a name takes the file's stem; --name overrides; a bad --name is refused") {
     derive::UrdfImport a = derive::import_urdf_file(data("tilted arm.urdf"));
     CHECK(a.model_name == "tilted_arm");

@@ -66,6 +66,7 @@ public:
         std::vector<XmlElement> stack;
         XmlElement root;
         bool have_root = false;
+        if (starts("\xEF\xBB\xBF")) i_ = 3;  // a UTF-8 byte order mark (CAD exporters write one)
         while (i_ < s_.size()) {
             if (s_[i_] != '<') {
                 if (stack.empty() && !std::isspace(static_cast<unsigned char>(s_[i_])))
