@@ -85,6 +85,11 @@ function(derive_generate)
     target_compile_definitions(${module} PRIVATE DERIVE_MODEL_HEADER="${ARG_NAMESPACE}.hpp" DERIVE_MODEL_NAMESPACE=${ARG_NAMESPACE})
     target_compile_features(${module} PRIVATE cxx_std_17)
     set_target_properties(${module} PROPERTIES OUTPUT_NAME ${ARG_NAMESPACE} LIBRARY_OUTPUT_DIRECTORY "${ARG_PYTHON_OUTPUT_DIR}")
+    if(ARG_TARGET)
+      # One header, two targets: the module waits for TARGET, so the header is generated once
+      # rather than by two rules at the same time.
+      add_dependencies(${module} ${ARG_TARGET})
+    endif()
   endif()
 endfunction()
 
