@@ -13,10 +13,16 @@
 #include <cstdio>
 #include <random>
 
+#include "derive_runtime/generated_api.hpp"
+#include "kr5.hpp"
 #include "mujoco_urdf.hpp"
 #include "test_support.hpp"
 #include "test_urdf_reference.hpp"
 #include "urdf_import.hpp"
+#include "wam.hpp"
+
+DERIVE_API(kr5);
+DERIVE_API(wam);
 
 namespace {
 
@@ -120,4 +126,37 @@ TEST_CASE("DART, MuJoCo and the imported model file agree on the KR5 and the WAM
         CHECK(e_mj_M < 1e-9);
         CHECK(e_mj_h < 1e-9);
     }
+}
+
+template <class Api>
+void generated_vs_dart(const std::string& path) {
+    derive::UrdfImport imported = derive::import_urdf_file(path);
+    DartRobot dart(path, urdf_joints(imported));
+    typename Api::template Params<double> p;
+    constexpr int n = Api::nq;
+    std::mt19937_64 rng(22);
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3, 3);
+    double eM = 0, eh = 0;
+    for (int s = 0; s < 50; ++s) {
+        Eigen::VectorXd q(n), dq(n), G(n);
+        Eigen::MatrixXd M(n, n), C(n, n);
+        for (int i = 0; i < n; ++i) {
+            q(i) = angle(rng);
+            dq(i) = rate(rng);
+        }
+        Api::mass_matrix(p, q.data(), M.data());
+        Api::coriolis_matrix(p, q.data(), dq.data(), C.data());
+        Api::gravity(p, q.data(), G.data());
+        dart.set_state(q, dq);
+        eM = std::max(eM, rel(M, dart.mass_matrix()));
+        eh = std::max(eh, rel(C * dq + G, dart.bias()));
+    }
+    std::printf("%s, generated vs DART: M %.2e, C dq + G %.2e\n", Api::name, eM, eh);
+    CHECK(eM < 1e-9);
+    CHECK(eh < 1e-9);
+}
+
+TEST_CASE("the KR5 and the WAM generated from their URDF files equal DART at 50 seeded states") {
+    generated_vs_dart<kr5_api>(kr5_path);
+    generated_vs_dart<wam_api>(wam_path);
 }

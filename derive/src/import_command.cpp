@@ -4,6 +4,7 @@
 
 #include "atomic_write.hpp"
 #include "commands.hpp"
+#include "model_file.hpp"
 #include "urdf_import.hpp"
 
 namespace derive {
@@ -11,6 +12,9 @@ namespace derive {
 int run_import(const CommonOptions&, const ImportOptions& options) {
     UrdfImport imported = import_urdf_file(options.urdf, options.name);
     for (const std::string& w : imported.warnings) std::cerr << w << "\n";
+    // The model reader accepts what it writes (the importer checks everything the reader
+    // checks, at the URDF's lines): read it once more, so that no invalid file is ever written.
+    load_model_text(imported.model_toml, options.output);
     write_files_atomically({{options.output, imported.model_toml}});
     std::printf("%s: model %s, %zu coordinates, %zu bodies, %zu parameters\n", options.output.c_str(), imported.model_name.c_str(),
                 imported.coordinates, imported.bodies, imported.parameters);
