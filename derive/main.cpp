@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
     app.add_option("--max-terms", common.max_terms,
                    "Largest expanded world-frame entry of a tree model the symbolic (Lagrangian) forms may build (default 2000)")
         ->check(CLI::PositiveNumber);
+    app.add_option("--max-seconds", common.max_seconds, "Time budget of the symbolic (Lagrangian) derivation, in seconds (default 10)")
+        ->check(CLI::PositiveNumber);
 
     EquationsOptions eq;
     CLI::App* equations = app.add_subcommand("equations", "Print K, U, L, the equations of motion, M, C and G");

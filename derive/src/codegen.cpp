@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -202,6 +203,11 @@ private:
         }
         for (const auto& p : model_.parameters) s[p.symbol] = InputSlot{"p." + p.name, "p"};
         for (std::size_t k = 0; k < model_.inputs.size(); ++k) s[model_.inputs[k].symbol] = InputSlot{"u[" + std::to_string(k) + "]", "u"};
+        std::vector<GiNaC::symbol> d = direction_symbols(model_);
+        for (unsigned i = 0; i < n_; ++i) {
+            s[d[i]] = InputSlot{"sq[" + std::to_string(i) + "]", "sq"};
+            s[d[n_ + i]] = InputSlot{"sdq[" + std::to_string(i) + "]", "sdq"};
+        }
         return s;
     }
 
@@ -229,18 +235,62 @@ private:
         stats_.push_back({name.substr(0, name.find('(')), e.ops, e.ops});
     }
 
+    // Above this many coordinates, forward dynamics, C and the Jacobian are emitted as loops
+    // over generated pieces (CRBA, RNEA, directional derivatives) with the factorization as a
+    // loop, not fully unrolled: unrolled, g++ -O2 needs 4 s for the Jacobian of a spatial
+    // chain at nq = 6 and 47 s at nq = 12; an unrolled LtDL is n³/6 statements (measured).
+    static constexpr unsigned unrolled_limit = recursive_unrolled_limit;
+
     void write_recursive(std::ostringstream& out) {
         using F = DynamicsFunction;
+        const bool loops = n_ > unrolled_limit;
+        if (loops) write_loop_helpers(out);
         from_program(out, F::mass_matrix, "void mass_matrix(const Params<T>& p, const T* q, T* M)",
                      "/// Mass matrix M(q) [nq × nq], symmetric positive definite (composite-rigid-body algorithm).\n", {"p", "q"});
-        from_program(out, F::coriolis_matrix, "void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C)",
-                     "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n",
-                     {"p", "q", "dq"});
+        if (loops) {
+            out << "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n"
+                   "/// C = (dM/dt + V - V^T) / 2 with V = d(M dq)/dq; column j of dM/dt is d(M e_j)/dq dq.\n"
+                   "template <class T>\ninline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) noexcept {\n"
+                   "    T Mdot[nq * nq], V[nq * nq], e[nq], column[nq];\n"
+                   "    for (int j = 0; j < nq; ++j) {\n"
+                   "        for (int i = 0; i < nq; ++i) e[i] = T(i == j ? 1 : 0);\n"
+                   "        detail::momentum_tangent(p, q, e, dq, column);\n"
+                   "        for (int k = 0; k < nq; ++k) Mdot[k + j * nq] = column[k];\n"
+                   "        detail::momentum_tangent(p, q, dq, e, column);\n"
+                   "        for (int k = 0; k < nq; ++k) V[k + j * nq] = column[k];\n"
+                   "    }\n"
+                   "    for (int j = 0; j < nq; ++j)\n"
+                   "        for (int k = 0; k < nq; ++k) C[k + j * nq] = T(0.5) * (Mdot[k + j * nq] + V[k + j * nq] - V[j + k * nq]);\n"
+                   "}\n\n";
+            OpCount c = helper_ops_["momentum_tangent"];
+            OpCount total;
+            for (unsigned j = 0; j < 2 * n_; ++j) total += c;
+            total.additions += 2 * n_ * n_;
+            total.multiplications += n_ * n_;
+            stats_.push_back({"coriolis_matrix", total, total});
+        } else {
+            from_program(out, F::coriolis_matrix, "void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C)",
+                         "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n",
+                         {"p", "q", "dq"});
+        }
         from_program(out, F::gravity, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n",
                      {"p", "q"});
-        from_program(out, F::forward_dynamics, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
-                     "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n",
-                     {"p", "q", "dq", "u"});
+        if (loops) {
+            out << "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n"
+                   "template <class T>\ninline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {\n"
+                   "    T M[nq * nq], L[nq * nq], inv_d[nq];\n"
+                   "    detail::mass_and_bias(p, q, dq, M, ddq);\n"
+                   "    for (int i = 0; i < nq; ++i) ddq[i] = -ddq[i];\n"
+                   "    for (int j = 0; j < nu; ++j) ddq[detail::input_coordinate[j]] += u[j];\n"
+                   "    detail::ltdl_factor(M, L, inv_d);\n"
+                   "    detail::ltdl_solve(L, inv_d, ddq);\n"
+                   "}\n\n";
+            stats_.push_back({"forward_dynamics", forward_ops_, forward_ops_});
+        } else {
+            from_program(out, F::forward_dynamics, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
+                         "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n",
+                         {"p", "q", "dq", "u"});
+        }
         from_program(out, F::inverse_dynamics, "void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q)",
                      "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq (RNEA).\n",
                      {"p", "q", "dq", "ddq"});
@@ -249,10 +299,127 @@ private:
         from_program(out, F::potential_energy, "T potential_energy(const Params<T>& p, const T* q)", "/// Potential energy U(q) [J].\n",
                      {"p", "q"});
         rhs(out);
-        from_program(out, F::rhs_jacobian, "void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)",
-                     "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major\n"
-                     "/// (exact: forward-mode derivatives of the RNEA at the solved ddq, one LtDL solve a column).\n",
-                     model_.nu() == 0 ? std::vector<std::string>{"p", "x", "u", "B"} : std::vector<std::string>{"p", "x", "u"}, true);
+        if (loops) {
+            out << "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major\n"
+                   "/// (exact: d ddq/dx = -M^-1 d RNEA/dx at the solved ddq, one directional derivative and one LtDL solve a column).\n"
+                   "template <class T>\ninline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B) noexcept {\n"
+                   "    T ddq[nq], M[nq * nq], L[nq * nq], inv_d[nq], sq[nq], sdq[nq], col[nq];\n"
+                   "    detail::mass_and_bias(p, x, x + nq, M, ddq);\n"
+                   "    for (int i = 0; i < nq; ++i) ddq[i] = -ddq[i];\n"
+                   "    for (int j = 0; j < nu; ++j) ddq[detail::input_coordinate[j]] += u[j];\n"
+                   "    detail::ltdl_factor(M, L, inv_d);\n"
+                   "    detail::ltdl_solve(L, inv_d, ddq);\n"
+                   "    for (int i = 0; i < nx * nx; ++i) A[i] = T(0);\n"
+                   "    for (int i = 0; i < nx * nu; ++i) B[i] = T(0);\n"
+                   "    for (int i = 0; i < nq; ++i) A[i + (nq + i) * nx] = T(1);\n"
+                   "    for (int k = 0; k < nx; ++k) {\n"
+                   "        for (int i = 0; i < nq; ++i) {\n"
+                   "            sq[i] = T(i == k ? 1 : 0);\n"
+                   "            sdq[i] = T(i + nq == k ? 1 : 0);\n"
+                   "        }\n"
+                   "        detail::inverse_dynamics_tangent(p, x, x + nq, ddq, sq, sdq, col);\n"
+                   "        for (int i = 0; i < nq; ++i) col[i] = -col[i];\n"
+                   "        detail::ltdl_solve(L, inv_d, col);\n"
+                   "        for (int i = 0; i < nq; ++i) A[nq + i + k * nx] = col[i];\n"
+                   "    }\n"
+                   "    for (int j = 0; j < nu; ++j) {\n"
+                   "        for (int i = 0; i < nq; ++i) col[i] = T(i == detail::input_coordinate[j] ? 1 : 0);\n"
+                   "        detail::ltdl_solve(L, inv_d, col);\n"
+                   "        for (int i = 0; i < nq; ++i) B[nq + i + j * nx] = col[i];\n"
+                   "    }\n"
+                   "}\n\n";
+            OpCount total = forward_ops_;
+            for (unsigned k = 0; k < 2 * n_; ++k) {
+                total += helper_ops_["inverse_dynamics_tangent"];
+                total += solve_ops_;
+            }
+            for (unsigned j = 0; j < model_.nu(); ++j) total += solve_ops_;
+            stats_.push_back({"rhs_jacobian", total, total});
+        } else {
+            from_program(out, F::rhs_jacobian, "void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)",
+                         "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major\n"
+                         "/// (exact: forward-mode derivatives of the RNEA at the solved ddq, one LtDL solve a column).\n",
+                         model_.nu() == 0 ? std::vector<std::string>{"p", "x", "u", "B"} : std::vector<std::string>{"p", "x", "u"}, true);
+        }
+    }
+
+    // The pieces of the loop forms, in namespace detail. Their operation counts, times the
+    // calls a loop makes, are what --stats reports for the functions built from them.
+    void write_loop_helpers(std::ostringstream& out) {
+        using F = DynamicsFunction;
+        CoordinateTree tree = coordinate_tree(model_);
+        auto list = [](const std::vector<int>& v) {
+            std::string s;
+            for (int x : v) s += std::to_string(x) + ", ";
+            return s;
+        };
+        std::vector<int> input_coordinate;
+        for (const auto& u : model_.inputs) input_coordinate.push_back(static_cast<int>(u.coordinate));
+        input_coordinate.push_back(-1);
+        out << "namespace detail {\n\n"
+            << "/// Coordinates in tree order (parents first), the position of each one's nearest moving\n"
+               "/// ancestor (-1: none), and the coordinate each input acts on (then -1).\n"
+            << "constexpr int tree_order[nq] = {" << list(tree.order) << "};\n"
+            << "constexpr int tree_parent[nq] = {" << list(tree.parent) << "};\n"
+            << "constexpr int input_coordinate[nu + 1] = {" << list(input_coordinate) << "};\n\n";
+        out << "/// M = L^T D L along the tree (Featherstone's LTDL: leaves first, so branches make no fill-in):\n"
+               "/// L[k + nq*i] for each ancestor position i of position k, and 1/D.\n"
+               "template <class T>\ninline void ltdl_factor(const T* M, T* L, T* inv_d) noexcept {\n"
+               "    for (int k = 0; k < nq; ++k)\n"
+               "        for (int i = 0; i < nq; ++i) L[k + nq * i] = M[tree_order[k] + nq * tree_order[i]];\n"
+               "    for (int k = nq - 1; k >= 0; --k) {\n"
+               "        inv_d[k] = T(1) / L[k + nq * k];\n"
+               "        for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) {\n"
+               "            const T a = L[k + nq * i] * inv_d[k];\n"
+               "            for (int j = i; j >= 0; j = tree_parent[j]) L[i + nq * j] -= a * L[k + nq * j];\n"
+               "            L[k + nq * i] = a;\n"
+               "        }\n"
+               "    }\n"
+               "}\n\n"
+               "/// b = M^-1 b in place, from ltdl_factor's L and 1/D.\n"
+               "template <class T>\ninline void ltdl_solve(const T* L, const T* inv_d, T* b) noexcept {\n"
+               "    T y[nq];\n"
+               "    for (int k = 0; k < nq; ++k) y[k] = b[tree_order[k]];\n"
+               "    for (int k = nq - 1; k >= 0; --k)\n"
+               "        for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) y[i] -= L[k + nq * i] * y[k];\n"
+               "    for (int k = 0; k < nq; ++k) y[k] *= inv_d[k];\n"
+               "    for (int k = 0; k < nq; ++k)\n"
+               "        for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) y[k] -= L[k + nq * i] * y[i];\n"
+               "    for (int k = 0; k < nq; ++k) b[tree_order[k]] = y[k];\n"
+               "}\n\n";
+        std::size_t at = stats_.size();
+        from_program(out, F::mass_and_bias, "void mass_and_bias(const Params<T>& p, const T* q, const T* dq, T* M, T* h)",
+                     "/// M(q) [nq × nq] (CRBA) and h = C dq + G [nq] (RNEA), sharing one set of sin/cos.\n", {"p", "q", "dq"});
+        from_program(out, F::inverse_dynamics_tangent,
+                     "void inverse_dynamics_tangent(const Params<T>& p, const T* q, const T* dq, const T* ddq, const T* sq, const T* sdq, T* dtau)",
+                     "/// Directional derivative of inverse_dynamics along (sq, sdq), with ddq held.\n",
+                     {"p", "q", "dq", "ddq", "sq", "sdq"});
+        from_program(out, F::momentum_tangent, "void momentum_tangent(const Params<T>& p, const T* q, const T* dq, const T* sq, T* dp)",
+                     "/// Directional derivative along sq of the generalized momentum p = M(q) dq, with dq held.\n",
+                     {"p", "q", "dq", "sq"});
+        out << "}  // namespace detail\n\n";
+        for (std::size_t i = at; i < stats_.size(); ++i) helper_ops_[stats_[i].function] = stats_[i].after;
+        stats_.erase(stats_.begin() + static_cast<std::ptrdiff_t>(at), stats_.end());
+        long ancestors = 0;
+        for (unsigned k = 0; k < n_; ++k)
+            for (int i = tree.parent[k]; i >= 0; i = tree.parent[static_cast<unsigned>(i)]) ++ancestors;
+        solve_ops_ = OpCount{};
+        solve_ops_.multiplications = 2 * ancestors + n_;
+        solve_ops_.additions = 2 * ancestors;
+        OpCount factor;  // Σ over k of its ancestors i: 1 mul + (depth of i + 1) multiply-adds
+        factor.divisions = n_;
+        for (unsigned k = 0; k < n_; ++k)
+            for (int i = tree.parent[k]; i >= 0; i = tree.parent[static_cast<unsigned>(i)]) {
+                factor.multiplications += 1;
+                for (int j = i; j >= 0; j = tree.parent[static_cast<unsigned>(j)]) {
+                    factor.multiplications += 1;
+                    factor.additions += 1;
+                }
+            }
+        forward_ops_ = helper_ops_["mass_and_bias"];
+        forward_ops_ += factor;
+        forward_ops_ += solve_ops_;
+        forward_ops_.additions += static_cast<long>(model_.nu());
     }
 
     // The b of M ddq = b: Q − (C q̇ + G). The linear-solve recipe's m_i_j symbols are matched
@@ -507,6 +674,8 @@ private:
     unsigned n_;
     std::string ns_;
     std::vector<FunctionStats> stats_;
+    std::map<std::string, OpCount> helper_ops_;  // of the loop forms' pieces
+    OpCount solve_ops_, forward_ops_;
 };
 
 }  // namespace

@@ -32,6 +32,10 @@ struct GeneratedHeader {
 /// working folder, locale or order of declarations in the model file.
 GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const GenerateOptions& options);
 
+/// Above this many coordinates the recursive header builds forward dynamics, C and the
+/// Jacobian from loops over generated pieces instead of unrolling them (compile time).
+inline constexpr std::size_t recursive_unrolled_limit = 6;
+
 /// The header of a tree-form model from its recursive formulation (no symbolic M, C, G):
 /// cost polynomial in the number of joints.
 GeneratedHeader generate_recursive_header(const Model& model, const GenerateOptions& options);

@@ -56,7 +56,7 @@ int run_equations(const CommonOptions& common, const EquationsOptions& options) 
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
-    Mechanics mech = derive_mechanics(model, common.max_terms);
+    Mechanics mech = derive_mechanics(model, common.max_terms, common.max_seconds);
     timer.stage("derive");
     std::unique_ptr<Paper> paper;
     if (!options.paper.empty()) {
@@ -75,7 +75,7 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
-    Mechanics mech = derive_mechanics(model, common.max_terms);
+    Mechanics mech = derive_mechanics(model, common.max_terms, common.max_seconds);
     timer.stage("derive");
     Paper paper = load_paper_file(options.paper, model, named_quantities(model, mech));
     timer.stage("load paper");
@@ -120,8 +120,8 @@ GenerateOptions generate_options(const Model& model, const GenerateCommandOption
 
 /// The Lagrangian header, after refusing a singular or indefinite M.
 GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, const std::string& file, std::size_t max_terms,
-                                  StageTimer& timer) {
-    Mechanics mech = derive_mechanics(model, max_terms);
+                                  double max_seconds, StageTimer& timer) {
+    Mechanics mech = derive_mechanics(model, max_terms, max_seconds);
     timer.stage("derive");
     for (std::size_t i = 0; i < model.nq(); ++i)
         if (mech.M(static_cast<unsigned>(i), static_cast<unsigned>(i)).is_zero())
@@ -159,16 +159,18 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
     std::string formulation = options.formulation;
     std::vector<CheckResult> checks;
     if (formulation != "lagrange" && model.tree_form) {
-        checks = numeric_structural_checks(model, 16);
+        checks = numeric_structural_checks(model, 16, model.nq() <= recursive_unrolled_limit);
         timer.stage("numeric checks");
         for (const auto& c : checks)
             if (!c.passed) throw std::logic_error("the recursive formulation fails its own check '" + c.name + "': " + c.detail);
         header = generate_recursive_header(model, g);
         timer.stage("emit (recursive)");
         formulation = "recursive";
-        if (options.formulation == "auto" && model.nq() <= 4) {
+        // Measured on chains: from nq = 3 on the recursive form has fewer operations (and the
+        // symbolic one takes seconds at nq = 4), so only the smallest trees are derived both ways.
+        if (options.formulation == "auto" && model.nq() <= 3) {
             try {
-                GeneratedHeader lagrange = lagrangian_header(model, g, options.model, common.max_terms, timer);
+                GeneratedHeader lagrange = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, timer);
                 if (forward_dynamics_ops(lagrange) < forward_dynamics_ops(header)) {
                     header = lagrange;
                     formulation = "lagrange";
@@ -178,7 +180,7 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
             }
         }
     } else {
-        header = lagrangian_header(model, g, options.model, common.max_terms, timer);
+        header = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, timer);
         formulation = "lagrange";
     }
     std::error_code ec;
@@ -208,7 +210,7 @@ int run_diff(const CommonOptions& common, const DiffOptions& options) {
     Model a = load_model_file(options.model_a);
     Model b = load_model_file(options.model_b);
     timer.stage("load models");
-    Mechanics ma = derive_mechanics(a, common.max_terms), mb = derive_mechanics(b, common.max_terms);
+    Mechanics ma = derive_mechanics(a, common.max_terms, common.max_seconds), mb = derive_mechanics(b, common.max_terms, common.max_seconds);
     timer.stage("derive");
     ModelDiff diff = diff_models(a, ma, b, mb);
     timer.stage("diff");

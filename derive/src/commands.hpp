@@ -12,6 +12,7 @@ enum ExitStatus { exit_ok = 0, exit_differs = 1, exit_error = 2 };
 struct CommonOptions {
     bool verbose = false;  // stage timings on stderr
     std::size_t max_terms = 2000;  // symbolic (Lagrangian) size limit of a tree model's world pose entries
+    double max_seconds = 10;       // time budget of the symbolic (Lagrangian) derivation
 };
 
 struct EquationsOptions {

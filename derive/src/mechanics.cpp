@@ -1,6 +1,10 @@
 // Derivation: positions → velocities → energies → Lagrangian → Euler–Lagrange → M, C, G.
 #include "mechanics.hpp"
 
+#include <chrono>
+#include <cstdio>
+
+#include "diagnostics.hpp"
 #include "tree.hpp"
 
 namespace derive {
@@ -71,18 +75,50 @@ BodyMechanics body_mechanics(const Model& model, const Body& body, const TrigCan
 
 }  // namespace
 
-Mechanics derive_mechanics(const Model& model, std::size_t max_terms) {
-    if (model.tree_form) return derive_mechanics_of_world_form(world_form(model, max_terms));
-    return derive_mechanics_of_world_form(model);
+namespace {
+
+/// The symbolic forms of a tree grow as 2^joints: past the budget, stop with a message that
+/// names the way out rather than run for hours.
+class Deadline {
+public:
+    Deadline(const Model& model, double seconds) : model_(model), seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
+    void check(const char* stage) const {
+        if (seconds_ <= 0) return;
+        double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        if (spent > seconds_)
+            throw InputError({model_.file, 0, 0}, std::string("the symbolic (Lagrangian) derivation of this model passed its time budget of ") +
+                                                      format_seconds(seconds_) + " s while deriving " + stage +
+                                                      " (its size grows as 2^joints): derive generate uses the recursive formulation "
+                                                      "for tree-form models; or raise --max-seconds");
+    }
+
+private:
+    static std::string format_seconds(double s) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", s);
+        return buf;
+    }
+    const Model& model_;
+    double seconds_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+Mechanics derive_mechanics(const Model& model, std::size_t max_terms, double max_seconds) {
+    if (model.tree_form) return derive_mechanics_of_world_form(world_form(model, max_terms), max_seconds);
+    return derive_mechanics_of_world_form(model, max_seconds);
 }
 
-Mechanics derive_mechanics_of_world_form(const Model& model) {
+Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds) {
+    Deadline deadline(model, max_seconds);
     TrigCanonical trig = trig_canonical_for(model);
     const unsigned n = static_cast<unsigned>(model.nq());
     Mechanics m;
     ex K = 0, U = model.potential;
     for (const Body& body : model.bodies) {
         m.bodies.push_back(body_mechanics(model, body, trig));
+        deadline.check(("the energies of body '" + body.name + "'").c_str());
         K += m.bodies.back().K;
         U += m.bodies.back().U;
     }
@@ -95,6 +131,7 @@ Mechanics derive_mechanics_of_world_form(const Model& model) {
     for (unsigned i = 0; i < n; ++i) {
         const Coordinate& c = model.coordinates[i];
         m.euler_lagrange(i, 0) = trig.canonical(time_derivative(model, m.L.diff(c.dq)) - m.L.diff(c.q));
+        deadline.check(("the equation of motion of " + c.name).c_str());
     }
     for (const Input& u : model.inputs) {
         unsigned i = static_cast<unsigned>(u.coordinate);
@@ -122,6 +159,7 @@ Mechanics derive_mechanics_of_world_form(const Model& model) {
                 Ckj += (m.M(k, j).diff(qi) + m.M(k, i).diff(qj) - m.M(i, j).diff(qk)) * model.coordinates[i].dq / 2;
             }
             m.C(k, j) = trig.canonical(Ckj);
+            deadline.check("the Coriolis matrix");
         }
 
     m.G = matrix(n, 1);

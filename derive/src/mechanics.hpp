@@ -47,9 +47,10 @@ GiNaC::matrix rotation_matrix(const std::vector<ElementaryRotation>& factors);
 /// C_kj = Σᵢ ½(∂M_kj/∂qᵢ + ∂M_ki/∂q_j − ∂M_ij/∂q_k) q̇ᵢ, which makes Ṁ − 2C skew-symmetric.
 /// Tree-form models are first multiplied out into world form (world_form(), bounded by
 /// `max_terms`).
-Mechanics derive_mechanics(const Model& model, std::size_t max_terms = 2000);
+/// `max_seconds` (0: none) bounds the symbolic work: past it, an InputError says so.
+Mechanics derive_mechanics(const Model& model, std::size_t max_terms = 2000, double max_seconds = 0);
 /// The derivation proper, for a model whose bodies have world positions and rotations.
-Mechanics derive_mechanics_of_world_form(const Model& model);
+Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds = 0);
 
 /// Named derived quantities, as the paper file refers to them: K, U, L, M, C, G, Q, h,
 /// K_<body>, U_<body>, x_/y_/z_<body>, vx_/vy_/vz_<body>, v2_<body>, p_<body>, v_<body>,

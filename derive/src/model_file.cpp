@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -525,7 +526,17 @@ Model load_model_text(const std::string& text, const std::string& display_path) 
 }
 
 Model load_model_file(const std::string& path) {
-    if (is_urdf_path(path)) return load_model_text(import_urdf_file(path).model_toml, path);
+    if (is_urdf_path(path)) {
+        UrdfImport imported = import_urdf_file(path);
+        for (const std::string& w : imported.warnings) std::cerr << w << "\n";
+        try {
+            return load_model_text(imported.model_toml, path);
+        } catch (const InputError& e) {
+            // The importer checks what the reader checks, at the URDF's lines: reaching this is a bug.
+            throw InputError({path, 0, 0}, "the model file imported from this URDF is invalid (see derive import): line " +
+                                               std::to_string(e.pos().line) + ": " + e.reason());
+        }
+    }
     return load_model_text(read_input_file(path, max_model_file_bytes), path);
 }
 

@@ -22,13 +22,16 @@ class Evaluated {
 public:
     Evaluated(const Model& model, DynamicsFunction f) : model_(model), eval_(recursive_program(model, f), inputs(model)) {}
 
-    std::vector<double> operator()(const VectorXd& q, const VectorXd& dq, const VectorXd& ddq, const VectorXd& u) const {
+    std::vector<double> operator()(const VectorXd& q, const VectorXd& dq, const VectorXd& ddq, const VectorXd& u,
+                                   const VectorXd& sq = VectorXd(), const VectorXd& sdq = VectorXd()) const {
         std::vector<double> in;
         for (long i = 0; i < q.size(); ++i) in.push_back(q[i]);
         for (long i = 0; i < dq.size(); ++i) in.push_back(dq[i]);
         for (long i = 0; i < ddq.size(); ++i) in.push_back(ddq[i]);
         for (long i = 0; i < u.size(); ++i) in.push_back(u[i]);
         for (const auto& p : model_.parameters) in.push_back(p.value);
+        for (long i = 0; i < q.size(); ++i) in.push_back(sq.size() ? sq[i] : 0.0);
+        for (long i = 0; i < q.size(); ++i) in.push_back(sdq.size() ? sdq[i] : 0.0);
         return eval_.run(in);
     }
 
@@ -40,6 +43,7 @@ private:
         for (const auto& c : m.coordinates) s.push_back(c.ddq);
         for (const auto& u : m.inputs) s.push_back(u.symbol);
         for (const auto& p : m.parameters) s.push_back(p.symbol);
+        for (const auto& d : direction_symbols(m)) s.push_back(d);
         return s;
     }
     const Model& model_;
@@ -63,10 +67,41 @@ struct Worst {
 
 }  // namespace
 
-std::vector<CheckResult> numeric_structural_checks(const Model& model, int samples) {
+std::vector<CheckResult> numeric_structural_checks(const Model& model, int samples, bool unrolled_coriolis) {
     const long n = static_cast<long>(model.nq()), nu = static_cast<long>(model.nu());
     using F = DynamicsFunction;
-    Evaluated M_of(model, F::mass_matrix), C_of(model, F::coriolis_matrix), G_of(model, F::gravity), h_of(model, F::bias),
+    // A coordinate with no inertia (nothing its joint moves has mass) is reported before any
+    // program divides by its pivot.
+    Evaluated M_of(model, F::mass_matrix);
+    {
+        VectorXd q = VectorXd::Constant(n, 0.5), none = VectorXd::Zero(n);
+        MatrixXd M = as_matrix(M_of(q, none, none, VectorXd::Zero(nu)), n);
+        double scale = M.cwiseAbs().maxCoeff() + 1e-300;
+        for (long i = 0; i < n; ++i)
+            if (!(std::fabs(M(i, i)) > 1e-14 * scale)) {
+                const Coordinate& c = model.coordinates[static_cast<std::size_t>(i)];
+                SourcePos pos = c.pos;
+                for (const Body& b : model.bodies)
+                    if (b.joint.type != Joint::Type::fixed && b.joint.coordinate == static_cast<std::size_t>(i)) pos = b.joint.pos;
+                throw InputError(pos, "coordinate '" + c.name + "' has no inertia (M[" + std::to_string(i) + "," + std::to_string(i) +
+                                          "] = 0): nothing its joint moves has mass, so the mass matrix is singular");
+            }
+    }
+    // C as the header computes it: one program, or columns of directional derivatives of p = M dq.
+    Evaluated C_unrolled(model, unrolled_coriolis ? F::coriolis_matrix : F::gravity), dp_of(model, F::momentum_tangent);
+    auto C_of = [&](const VectorXd& q, const VectorXd& dq, const VectorXd&, const VectorXd& u) -> std::vector<double> {
+        if (unrolled_coriolis) return C_unrolled(q, dq, VectorXd::Zero(n), u);
+        MatrixXd Mdot(n, n), V(n, n);
+        for (long j = 0; j < n; ++j) {
+            VectorXd e = VectorXd::Zero(n);
+            e[j] = 1;
+            Mdot.col(j) = as_vector(dp_of(q, e, VectorXd::Zero(n), u, dq));
+            V.col(j) = as_vector(dp_of(q, dq, VectorXd::Zero(n), u, e));
+        }
+        MatrixXd C = (Mdot + V - V.transpose()) / 2;
+        return std::vector<double>(C.data(), C.data() + n * n);
+    };
+    Evaluated G_of(model, F::gravity), h_of(model, F::bias),
         K_of(model, F::kinetic_energy), U_of(model, F::potential_energy), fd_of(model, F::forward_dynamics), id_of(model, F::inverse_dynamics);
     std::mt19937_64 rng(20261214);
     std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-2, 2);
@@ -85,16 +120,6 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
         at << "at sample " << s;
         MatrixXd M = as_matrix(M_of(q, none, none, no_u), n);
         double scale = M.cwiseAbs().maxCoeff() + 1e-300;
-        // A coordinate with no inertia: nothing it moves has mass.
-        for (long i = 0; i < n; ++i)
-            if (!(std::fabs(M(i, i)) > 1e-14 * scale)) {
-                const Coordinate& c = model.coordinates[static_cast<std::size_t>(i)];
-                SourcePos pos = c.pos;
-                for (const Body& b : model.bodies)
-                    if (b.joint.type != Joint::Type::fixed && b.joint.coordinate == static_cast<std::size_t>(i)) pos = b.joint.pos;
-                throw InputError(pos, "coordinate '" + c.name + "' has no inertia (M[" + std::to_string(i) + "," + std::to_string(i) +
-                                          "] = 0): nothing its joint moves has mass, so the mass matrix is singular");
-            }
         symmetric.take((M - M.transpose()).cwiseAbs().maxCoeff() / scale, at.str());
         Eigen::LDLT<MatrixXd> ldlt(M);
         double pivot = ldlt.vectorD().minCoeff() / scale;

@@ -15,6 +15,8 @@ namespace derive {
 /// (central differences); h = C q̇ + G; K = ½ q̇ᵀ M q̇; inverse dynamics of forward dynamics
 /// returns Q(u). Throws InputError naming the coordinate and its joint's line when a
 /// coordinate has no inertia (its subtree has no mass).
-std::vector<CheckResult> numeric_structural_checks(const Model& model, int samples);
+/// `unrolled_coriolis`: check the one-program C (small models) or the one built from
+/// directional derivatives of the momentum (large models), as the header emits it.
+std::vector<CheckResult> numeric_structural_checks(const Model& model, int samples, bool unrolled_coriolis);
 
 }  // namespace derive

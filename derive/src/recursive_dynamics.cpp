@@ -367,6 +367,30 @@ std::vector<ex> input_forces(const Model& m) {
 
 }  // namespace
 
+std::vector<GiNaC::symbol> direction_symbols(const Model& model) {
+    // One set per model, so that every program of the model names the same symbols.
+    static std::map<std::string, std::vector<GiNaC::symbol>> made;
+    std::vector<GiNaC::symbol>& s = made[model.name + "/" + std::to_string(model.nq())];
+    while (s.size() < 2 * model.nq()) s.emplace_back(s.size() < model.nq() ? "sq" : "sdq");
+    return s;
+}
+
+CoordinateTree coordinate_tree(const Model& model) {
+    CoordinateTree t;
+    std::map<std::string, int> position_of_body;  // position of the body's nearest moving ancestor-or-self
+    for (const Body& b : model.bodies) {
+        int up = b.parent == "world" ? -1 : position_of_body.at(b.parent);
+        if (b.joint.type == Joint::Type::fixed) {
+            position_of_body[b.name] = up;
+            continue;
+        }
+        t.order.push_back(static_cast<int>(b.joint.coordinate));
+        t.parent.push_back(up);
+        position_of_body[b.name] = static_cast<int>(t.order.size()) - 1;
+    }
+    return t;
+}
+
 Program recursive_program(const Model& model, DynamicsFunction function) {
     Program p;
     Recursion rec(model, p);
@@ -414,6 +438,34 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
             for (unsigned k = 0; k < n; ++k)
                 for (unsigned j = 0; j < n; ++j) C[k][j] = p.let((Mdot[k][j] + V[k][j] - V[j][k]) / 2);
             output_matrix("C", C);
+            break;
+        }
+        case DynamicsFunction::mass_and_bias: {
+            output_matrix("M", rec.crba());
+            output_vector("h", rec.rnea(dq, zero, true));
+            break;
+        }
+        case DynamicsFunction::inverse_dynamics_tangent: {
+            std::vector<ex> tau = rec.rnea(dq, ddq, true);
+            std::vector<GiNaC::symbol> s = direction_symbols(model);
+            GiNaC::exmap seeds;
+            for (unsigned j = 0; j < n; ++j) {
+                seeds[q[j]] = s[j];
+                seeds[dq[j]] = s[n + j];
+            }
+            const std::size_t base = p.statements().size();
+            Program::Tangents t = p.forward_tangents(seeds, {}, base);
+            for (unsigned i = 0; i < n; ++i) p.output("dtau", i, p.tangent_of(tau[i], t));
+            break;
+        }
+        case DynamicsFunction::momentum_tangent: {
+            std::vector<ex> mom = rec.momentum(dq);
+            std::vector<GiNaC::symbol> s = direction_symbols(model);
+            GiNaC::exmap seeds;
+            for (unsigned j = 0; j < n; ++j) seeds[q[j]] = s[j];
+            const std::size_t base = p.statements().size();
+            Program::Tangents t = p.forward_tangents(seeds, {}, base);
+            for (unsigned k = 0; k < n; ++k) p.output("dp", k, p.tangent_of(mom[k], t));
             break;
         }
         case DynamicsFunction::rhs_jacobian: {

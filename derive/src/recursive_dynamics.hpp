@@ -19,7 +19,22 @@ enum class DynamicsFunction {
     kinetic_energy,     // energy [1]
     potential_energy,   // energy [1]
     rhs_jacobian,       // A [nx × nx], B [nx × nu]: ∂ddq/∂(q, dq) = −M⁻¹ ∂RNEA/∂(q, dq) at the solved ddq
+    // Building blocks of the loop forms of forward dynamics, C and the Jacobian (large models,
+    // where unrolled forms would not compile in reasonable time):
+    mass_and_bias,              // M [nq × nq] and h [nq] together (one set of sin/cos)
+    inverse_dynamics_tangent,   // dtau [nq]: directional derivative of RNEA along (sq, sdq), ddq held
+    momentum_tangent,           // dp [nq]: directional derivative along sq of p = M(q) dq, dq held
 };
+
+/// Direction symbols of the tangent programs (the same for every program of a model): sq_0 … sq_{n−1}, then sdq_0 … sdq_{n−1}.
+std::vector<GiNaC::symbol> direction_symbols(const Model& model);
+
+/// Coordinates in tree order (parents first) and, for each position, the position of the
+/// nearest moving ancestor (−1 at a root): the sparsity of L in M = Lᵀ D L.
+struct CoordinateTree {
+    std::vector<int> order, parent;
+};
+CoordinateTree coordinate_tree(const Model& model);
 
 /// The program of one function for a tree-form model (model.tree_form), in the model's own
 /// symbols (q, dq, ddq, u, parameters), pruned to what its outputs need.
