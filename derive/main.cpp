@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
     CLI::App* equations = app.add_subcommand("equations", "Print K, U, L, the equations of motion, M, C and G");
     equations->add_option("MODEL", eq.model, "Model file (TOML)")->required();
     equations->add_option("--paper", eq.paper, "Paper transcription: cite its equation numbers");
-    equations->add_option("--format", eq.format, "text, latex or markdown")->check(CLI::IsMember({"text", "latex", "markdown"}));
+    equations->add_option("--format", eq.format, "text, latex, markdown or html (one self-contained page, MathML)")
+        ->check(CLI::IsMember({"text", "latex", "markdown", "html"}));
     equations->add_option("-o,--output", eq.output, "Write the report to this file instead of stdout");
 
     CheckOptions check;
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     check_cmd->add_option("MODEL", check.model, "Model file (TOML)")->required();
     check_cmd->add_option("PAPER", check.paper, "Transcription of the paper's equations (TOML)")->required();
     check_cmd->add_flag("--json", check.json, "Print the result as JSON");
+    check_cmd->add_option("--html", check.html, "Also write the report to FILE as one self-contained HTML page (MathML, side by side)");
     check_cmd->footer("Exit status: 0 when nothing differs, 1 when something differs, 2 on error.");
 
     DiffOptions diff;

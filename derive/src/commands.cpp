@@ -63,8 +63,9 @@ int run_equations(const CommonOptions& common, const EquationsOptions& options) 
         paper = std::make_unique<Paper>(load_paper_file(options.paper, model, named_quantities(model, mech)));
         timer.stage("load paper");
     }
-    ReportFormat format = options.format == "latex" ? ReportFormat::latex
+    ReportFormat format = options.format == "latex"      ? ReportFormat::latex
                           : options.format == "markdown" ? ReportFormat::markdown
+                          : options.format == "html"     ? ReportFormat::html
                                                          : ReportFormat::text;
     emit(equations_report(model, mech, paper.get(), format), options.output);
     timer.stage("report");
@@ -93,6 +94,10 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
             std::cout << "  " << (c.passed ? "ok    " : "FAILED") << " " << c.name << (c.detail.empty() ? "" : ": " + c.detail) << "\n";
     }
     timer.stage("print");
+    if (!options.html.empty()) {
+        write_files_atomically({{options.html, check_report_html(model, paper, diff, checks)}});
+        timer.stage("html");
+    }
     return diff.any_differs() || !structure_ok ? exit_differs : exit_ok;
 }
 

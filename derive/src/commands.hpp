@@ -23,6 +23,7 @@ int run_equations(const CommonOptions& common, const EquationsOptions& options);
 struct CheckOptions {
     std::string model, paper;
     bool json = false;
+    std::string html;  // also write the report as an HTML page to this file
 };
 int run_check(const CommonOptions& common, const CheckOptions& options);
 
