@@ -119,6 +119,25 @@ TEST_CASE("the WAM: coordinates j1..j7 from /j1../j7, a parameter for every numb
     }
 }
 
+TEST_CASE("every line of the model file knows the URDF line it came from") {
+    derive::UrdfImport w = derive::import_urdf_file(wam_path);
+    auto line_of = [&](const std::string& text) {
+        std::size_t at = w.model_toml.find(text);
+        REQUIRE_MESSAGE(at != std::string::npos, text);
+        return static_cast<int>(std::count(w.model_toml.begin(), w.model_toml.begin() + static_cast<std::ptrdiff_t>(at), '\n')) + 1;
+    };
+    CHECK(w.source_lines.size() == static_cast<std::size_t>(std::count(w.model_toml.begin(), w.model_toml.end(), '\n')));
+    CHECK(w.urdf_line(line_of("name = \"wam7\"")) == 202);                      // <link name="/wam7">
+    CHECK(w.urdf_line(line_of("joint = { type = \"revolute\", axis = [\"0\", \"0\", \"1\"], coordinate = \"j7\"")) == 223);  // <joint name="/j7">
+    CHECK(w.urdf_line(line_of("mass = \"m_wam7\"")) == 212);                    // its <inertial>
+    CHECK(w.urdf_line(line_of("m_wam7 = {")) == 212);
+    CHECK(w.urdf_line(line_of("roll_j7 = {")) == 224);                          // the joint's <origin>
+    CHECK(w.urdf_line(line_of("{ name = \"j7\"")) == 223);
+    CHECK(w.urdf_line(line_of("name = \"tau_j7\"")) == 223);
+    CHECK(w.urdf_line(1) == 0);  // the file's own comments
+    CHECK(w.urdf_line(100000) == 0);
+}
+
 TEST_CASE("the KR5: names kept, a tilted world link, 1e-20 inertia products kept, deterministic output") {
     derive::UrdfImport k = derive::import_urdf_file(kr5_path);
     toml::table t = toml::parse(k.model_toml);

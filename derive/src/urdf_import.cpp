@@ -342,6 +342,44 @@ bool parse_triple(const std::string& text, std::array<double, 3>& out) {
     return !(in >> rest);
 }
 
+/// Text that remembers, for each of its lines, the line of the URDF it came from (0: none),
+/// so that a message about the model file can point into the URDF.
+class SourcedText {
+public:
+    /// The stream for text from URDF line `urdf_line`; a line belongs to the call that ends it.
+    std::ostringstream& at(int urdf_line) {
+        flush();
+        line_ = urdf_line;
+        return pending_;
+    }
+    void append(SourcedText& other) {
+        flush();
+        other.flush();
+        text_ += other.text_;
+        lines_.insert(lines_.end(), other.lines_.begin(), other.lines_.end());
+    }
+    std::string text() {
+        flush();
+        return text_;
+    }
+    std::vector<int> lines() {
+        flush();
+        return lines_;
+    }
+
+private:
+    void flush() {
+        std::string t = pending_.str();
+        pending_.str("");
+        text_ += t;
+        lines_.insert(lines_.end(), static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')), line_);
+    }
+    std::ostringstream pending_;
+    std::string text_;
+    std::vector<int> lines_;
+    int line_ = 0;
+};
+
 // ---------------------------------------------------------------------------------------
 
 struct LinkInfo {
@@ -363,6 +401,7 @@ struct Param {
     std::string name;
     double value;
     std::string unit, description;
+    int line;  // in the URDF
 };
 
 class Importer {
@@ -659,7 +698,8 @@ private:
         bool negate = v < 0 && (unit == "m" || unit == "kg");
         claim(name, "the parameter " + name + " (" + description + ")", where);
         params_.back().second.push_back({name, negate ? -v : v, unit,
-                                         description + (negate ? " (URDF " + number(v) + ", written -" + name + ")" : "")});
+                                         description + (negate ? " (URDF " + number(v) + ", written -" + name + ")" : ""),
+                                         where ? where->line : 0});
         ++result_.parameters;
         return negate ? "\"-" + name + "\"" : "\"" + name + "\"";
     }
@@ -671,42 +711,42 @@ private:
         return number(v);  // a TOML float: the exact double, which the reader takes as it is
     }
 
-    std::string emit_body(const std::string& l) {
+    void emit_body(const std::string& l, SourcedText& b) {
         const LinkInfo& info = links_[l];
         const JointInfo& joint = joints_[info.parent_joint];
         const urdf::Joint& J = *joint.joint;
         const std::string& jid = joint.id;
         const std::string jname = "joint " + printable(J.name);
-        std::ostringstream b;
         static const char* types[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
-        b << "\n# link " << printable(l) << " (line " << info.xml->line << "), child of joint " << printable(J.name) << " ("
+        const int link_line = info.xml->line, joint_line = joint.xml->line;
+        b.at(link_line) << "\n# link " << printable(l) << " (line " << info.xml->line << "), child of joint " << printable(J.name) << " ("
           << types[J.type] << ", line " << joint.xml->line << ")\n";
-        b << "[[bodies]]\nname = " << quoted(info.id) << "\n";
-        b << "parent = " << quoted(links_[J.parent_link_name].id) << "\n";
+        b.at(link_line) << "[[bodies]]\nname = " << quoted(info.id) << "\n";
+        b.at(joint_line) << "parent = " << quoted(links_[J.parent_link_name].id) << "\n";
 
         params_.push_back({"# " + jname + " (" + types[J.type] + "), line " + std::to_string(joint.xml->line), {}});
-        b << "joint = { type = \"" << (J.type == urdf::Joint::FIXED ? "fixed" : J.type == urdf::Joint::PRISMATIC ? "prismatic" : "revolute")
+        b.at(joint_line) << "joint = { type = \"" << (J.type == urdf::Joint::FIXED ? "fixed" : J.type == urdf::Joint::PRISMATIC ? "prismatic" : "revolute")
           << "\"";
         if (joint.moving) {
             double n = std::sqrt(J.axis.x * J.axis.x + J.axis.y * J.axis.y + J.axis.z * J.axis.z);
             std::array<double, 3> a = {J.axis.x / n, J.axis.y / n, J.axis.z / n};
             // Normalizing (0, 0, 2) must give exactly (0, 0, 1): it does, x/|x| is exact for one nonzero.
-            b << ", axis = [" << axis_component(a[0]) << ", " << axis_component(a[1]) << ", " << axis_component(a[2])
+            b.at(joint_line) << ", axis = [" << axis_component(a[0]) << ", " << axis_component(a[1]) << ", " << axis_component(a[2])
               << "], coordinate = " << quoted(jid);
             if (J.limits) {
                 const urdf::JointLimits& L = *J.limits;
-                b << ", limit = { ";
-                if (J.type != urdf::Joint::CONTINUOUS) b << "lower = " << number(L.lower) << ", upper = " << number(L.upper) << ", ";
-                b << "velocity = " << number(L.velocity) << ", effort = " << number(L.effort) << " }";
+                b.at(joint_line) << ", limit = { ";
+                if (J.type != urdf::Joint::CONTINUOUS) b.at(joint_line) << "lower = " << number(L.lower) << ", upper = " << number(L.upper) << ", ";
+                b.at(joint_line) << "velocity = " << number(L.velocity) << ", effort = " << number(L.effort) << " }";
             }
         }
-        b << " }\n";
+        b.at(joint_line) << " }\n";
         if (joint.moving && J.safety)
-            b << "# safety_controller (data, not dynamics): soft_lower_limit " << number(J.safety->soft_lower_limit)
+            b.at(joint_line) << "# safety_controller (data, not dynamics): soft_lower_limit " << number(J.safety->soft_lower_limit)
               << ", soft_upper_limit " << number(J.safety->soft_upper_limit) << ", k_position " << number(J.safety->k_position)
               << ", k_velocity " << number(J.safety->k_velocity) << "\n";
         if (J.dynamics && (J.dynamics->damping != 0 || J.dynamics->friction != 0))
-            b << "# dynamics dropped (no dissipation in the model file yet): damping " << number(J.dynamics->damping)
+            b.at(joint_line) << "# dynamics dropped (no dissipation in the model file yet): damping " << number(J.dynamics->damping)
               << ", friction " << number(J.dynamics->friction) << "\n";
 
         const urdf::Pose& o = J.parent_to_joint_origin_transform;
@@ -719,7 +759,7 @@ private:
                                              value(rpy[1], "pitch_" + jid, "rad", jname + " origin pitch (about y)", ox),
                                              value(rpy[2], "yaw_" + jid, "rad", jname + " origin yaw (about z)", ox)};
         if (xyz != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""} || angles != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""})
-            b << "origin = { xyz = [" << xyz[0] << ", " << xyz[1] << ", " << xyz[2] << "], rpy = [" << angles[0] << ", " << angles[1]
+            b.at(ox ? ox->line : joint_line) << "origin = { xyz = [" << xyz[0] << ", " << xyz[1] << ", " << xyz[2] << "], rpy = [" << angles[0] << ", " << angles[1]
               << ", " << angles[2] << "] }\n";
 
         const urdf::InertialSharedPtr& in = info.link->inertial;
@@ -727,12 +767,13 @@ private:
             const std::string id = info.id, lname = "link " + printable(l);
             params_.push_back({"# " + lname + ", line " + std::to_string(info.xml->line), {}});
             const XmlElement* ix = info.xml->child("inertial");
-            b << "mass = " << value(in->mass, "m_" + id, "kg", lname + " mass", ix) << "\n";
+            const int inertial_line = ix ? ix->line : link_line;
+            b.at(inertial_line) << "mass = " << value(in->mass, "m_" + id, "kg", lname + " mass", ix) << "\n";
             std::array<std::string, 3> com = {value(in->origin.position.x, "cx_" + id, "m", lname + " centre of mass x", ix),
                                               value(in->origin.position.y, "cy_" + id, "m", lname + " centre of mass y", ix),
                                               value(in->origin.position.z, "cz_" + id, "m", lname + " centre of mass z", ix)};
             if (com != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""})
-                b << "com = [" << com[0] << ", " << com[1] << ", " << com[2] << "]\n";
+                b.at(inertial_line) << "com = [" << com[0] << ", " << com[1] << ", " << com[2] << "]\n";
             Eigen::Matrix3d I = urdf_inertia(*in);
             const urdf::Rotation& r = in->origin.rotation;
             bool rotated = !(r.x == 0 && r.y == 0 && r.z == 0);
@@ -741,7 +782,7 @@ private:
                 Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
                 I = R * I * R.transpose();
                 I = (0.5 * (I + I.transpose())).eval();
-                b << "# inertia rotated into the link frame from the <inertial><origin rpy> frame\n";
+                b.at(inertial_line) << "# inertia rotated into the link frame from the <inertial><origin rpy> frame\n";
             }
             const std::string what = lname + " inertia " + (rotated ? "(rotated into link axes) " : "") + "about the centre of mass, ";
             static const char* axes = "xyz";
@@ -752,15 +793,14 @@ private:
                     e[i][k] = e[k][i] = value(I(i, k), n + "_" + id, "kg*m^2", what + n, ix);
                 }
             if (e[0][0] != "\"0\"" || e[1][1] != "\"0\"" || e[2][2] != "\"0\"") {
-                b << "inertia = [";
-                for (int i = 0; i < 3; ++i) b << (i ? ", " : "") << "[" << e[i][0] << ", " << e[i][1] << ", " << e[i][2] << "]";
-                b << "]\n";
+                b.at(inertial_line) << "inertia = [";
+                for (int i = 0; i < 3; ++i) b.at(inertial_line) << (i ? ", " : "") << "[" << e[i][0] << ", " << e[i][1] << ", " << e[i][2] << "]";
+                b.at(inertial_line) << "]\n";
             }
         } else {
-            b << "# massless: the URDF link " << (in ? "has mass 0" : "has no <inertial>") << "\n";
+            b.at(link_line) << "# massless: the URDF link " << (in ? "has mass 0" : "has no <inertial>") << "\n";
         }
         ++result_.bodies;
-        return b.str();
     }
 
     /// The rpy as the file writes it (urdfdom keeps only a quaternion, whose rpy is not
@@ -780,7 +820,7 @@ private:
     }
 
     void emit() {
-        std::ostringstream bodies;
+        SourcedText bodies;
         // Parents before children, siblings in document order.
         std::vector<std::string> order;
         std::function<void(const std::string&)> visit = [&](const std::string& l) {
@@ -788,10 +828,11 @@ private:
             for (const std::string& j : links_[l].child_joints) visit(info_child(j));
         };
         visit(root_);
-        for (const std::string& l : order) bodies << emit_body(l);
+        for (const std::string& l : order) emit_body(l, bodies);
 
         const std::string file_name = printable(std::filesystem::path(file_).filename().string());
-        std::ostringstream out;
+        SourcedText text;
+        std::ostringstream& out = text.at(0);
         out << "# Imported from the URDF file " << quoted(file_name) << " by derive import.\n"
             << "# Frames are URDF's: a body's frame is its parent's, moved by the joint origin (translation\n"
             << "# xyz, then rotation Rz(yaw) Ry(pitch) Rx(roll)) and then by the joint's motion. The root\n"
@@ -807,41 +848,42 @@ private:
         }
         if (const auto& in = links_[root_].link->inertial; in && in->mass > 0)
             out << "# The root link's inertial (mass " << number(in->mass) << ") is welded to the world: it never moves.\n";
-        out << "\nname = " << quoted(result_.model_name) << "\n";
+        text.at(xml_.line) << "\nname = " << quoted(result_.model_name) << "\n";
         std::string mapping;
         for (const UrdfName& n : result_.names)
             if (n.kind == "joint") mapping += (mapping.empty() ? "" : ", ") + (n.from == n.to ? n.to : printable(n.from) + " -> " + n.to);
-        out << "description = "
+        text.at(xml_.line) << "description = "
             << quoted("Imported from the URDF robot " + (model_->getName().empty() ? "(unnamed)" : "'" + printable(model_->getName()) + "'") + " (" + file_name +
                       "); coordinates from its joints: " + mapping)
             << "\n";
-        out << "coordinates = [\n";
+        text.at(xml_.line) << "coordinates = [\n";
         for (const std::string& j : joint_order_) {
             const JointInfo& info = joints_[j];
             if (!info.moving) continue;
             bool prismatic = info.joint->type == urdf::Joint::PRISMATIC;
-            out << "    { name = " << quoted(info.id) << ", unit = \"" << (prismatic ? "m" : "rad") << "\", description = "
+            text.at(info.xml->line) << "    { name = " << quoted(info.id) << ", unit = \"" << (prismatic ? "m" : "rad") << "\", description = "
                 << quoted("URDF joint " + printable(j) + " (" + (prismatic ? "prismatic" : info.joint->type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute") + ")")
                 << " },\n";
         }
-        out << "]\ngravity = [\"0\", \"0\", \"-g\"]\n\n[parameters]\n";
-        out << "g = { value = 9.81, unit = \"m/s^2\", description = \"gravitational acceleration along -z of the world (URDF states none)\" }\n";
+        text.at(0) << "]\ngravity = [\"0\", \"0\", \"-g\"]\n\n[parameters]\n";
+        text.at(0) << "g = { value = 9.81, unit = \"m/s^2\", description = \"gravitational acceleration along -z of the world (URDF states none)\" }\n";
         for (const auto& [comment, list] : params_) {
             if (list.empty()) continue;
-            out << comment << "\n";
+            text.at(list.front().line) << comment << "\n";
             for (const Param& p : list)
-                out << p.name << " = { value = " << number(p.value) << ", unit = " << quoted(p.unit) << ", description = " << quoted(p.description)
+                text.at(p.line) << p.name << " = { value = " << number(p.value) << ", unit = " << quoted(p.unit) << ", description = " << quoted(p.description)
                     << " }\n";
         }
         for (const std::string& j : joint_order_) {
             const JointInfo& info = joints_[j];
             if (!info.moving) continue;
             bool prismatic = info.joint->type == urdf::Joint::PRISMATIC;
-            out << "\n[[inputs]]\nname = " << quoted("tau_" + info.id) << "\ncoordinate = " << quoted(info.id) << "\nunit = \""
+            text.at(info.xml->line) << "\n[[inputs]]\nname = " << quoted("tau_" + info.id) << "\ncoordinate = " << quoted(info.id) << "\nunit = \""
                 << (prismatic ? "N" : "N*m") << "\"\ndescription = " << quoted(std::string("generalized ") + (prismatic ? "force" : "torque") + " of URDF joint " + printable(j)) << "\n";
         }
-        out << bodies.str();
-        result_.model_toml = out.str();
+        text.append(bodies);
+        result_.model_toml = text.text();
+        result_.source_lines = text.lines();
     }
 
     const std::string& text_;

@@ -20,6 +20,13 @@ struct UrdfImport {
     std::vector<UrdfName> names;                                    // the same, with kinds, in document order
     std::vector<std::string> warnings;  // "file:line: warning: ...", printed once each by the caller
     std::string model_name;             // the namespace of the generated code
+    std::vector<int> source_lines;      // for line k + 1 of model_toml, the URDF line it came from (0: none)
+
+    /// The URDF line a line of model_toml came from (0 when none or out of range), for
+    /// messages about the model that should point into the URDF.
+    int urdf_line(int toml_line) const {
+        return toml_line >= 1 && static_cast<std::size_t>(toml_line) <= source_lines.size() ? source_lines[static_cast<std::size_t>(toml_line - 1)] : 0;
+    }
     std::size_t coordinates = 0, bodies = 0, parameters = 0;
 };
 
