@@ -18,6 +18,16 @@ if(DERIVE_HAVE_MUJOCO)
   derive_generate(TARGET test_urdf_generated MODEL "${wam_urdf}" NAMESPACE wam OPTIONS --formulation recursive)
   derive_generate(TARGET test_urdf_generated MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf/features.urdf NAMESPACE urdf_features
                   OPTIONS --formulation recursive)
+
+  # Those headers compile clean under strict warnings, for float and double, with g++ and clang++.
+  set(urdf_strict -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Werror
+      -I${CMAKE_CURRENT_BINARY_DIR}/derive_generated/test_urdf_generated)
+  add_test(NAME "headers generated from URDF files compile clean with g++"
+           COMMAND g++ ${urdf_strict} ${CMAKE_CURRENT_SOURCE_DIR}/test_urdf_warnings.cpp)
+  if(CLANGXX)
+    add_test(NAME "headers generated from URDF files compile clean with clang++"
+             COMMAND ${CLANGXX} ${urdf_strict} ${CMAKE_CURRENT_SOURCE_DIR}/test_urdf_warnings.cpp)
+  endif()
 endif()
 
 # DART (libdart-utils-urdf-dev), a second engine, when installed.
