@@ -48,6 +48,26 @@ if(CLANGXX)
   add_test(NAME "generated headers compile clean with clang++" COMMAND ${CLANGXX} ${strict_flags} ${CMAKE_CURRENT_SOURCE_DIR}/generated_warnings.cpp)
 endif()
 
+# The recursive formulation (issue 9): against the Lagrangian one, tree against world form,
+# generated code against exact derivatives, and a 12-joint chain against MuJoCo.
+derive_add_test(test_recursive)
+if(DERIVE_HAVE_MUJOCO)
+  derive_add_test(test_recursive_code)
+  target_include_directories(test_recursive_code PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_recursive_code PRIVATE Eigen3::Eigen derive_validation)
+  foreach(model chain_planar_6 chain_spatial_12 cart_double_pendulum_tree)
+    derive_generate(TARGET test_recursive_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/${model}.toml OPTIONS --formulation recursive)
+  endforeach()
+  add_test(NAME "recursive headers compile clean with g++"
+           COMMAND g++ -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Werror
+                   -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_CURRENT_BINARY_DIR}/derive_generated/test_recursive_code ${CMAKE_CURRENT_SOURCE_DIR}/recursive_warnings.cpp)
+  if(CLANGXX)
+    add_test(NAME "recursive headers compile clean with clang++"
+             COMMAND ${CLANGXX} -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Werror
+                     -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_CURRENT_BINARY_DIR}/derive_generated/test_recursive_code ${CMAKE_CURRENT_SOURCE_DIR}/recursive_warnings.cpp)
+  endif()
+endif()
+
 # Parts of the suite kept in files of their own (one owner each).
 include(runtime_tests.cmake)      # runtime, examples, control
 include(urdf_tests.cmake)         # URDF import and real robots
