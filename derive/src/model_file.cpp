@@ -529,12 +529,19 @@ Model load_model_file(const std::string& path) {
     if (is_urdf_path(path)) {
         UrdfImport imported = import_urdf_file(path);
         for (const std::string& w : imported.warnings) std::cerr << w << "\n";
+        // Positions in the imported text become the URDF lines they came from.
+        auto at = [&](const SourcePos& pos) { return SourcePos{path, imported.urdf_line(pos.line), 0}; };
         try {
-            return load_model_text(imported.model_toml, path);
+            Model m = load_model_text(imported.model_toml, path);
+            for (auto& c : m.coordinates) c.pos = at(c.pos);
+            for (auto& p : m.parameters) p.pos = at(p.pos);
+            for (auto& b : m.bodies) {
+                b.pos = at(b.pos);
+                b.joint.pos = at(b.joint.pos);
+            }
+            return m;
         } catch (const InputError& e) {
-            // The importer checks what the reader checks, at the URDF's lines: reaching this is a bug.
-            throw InputError({path, 0, 0}, "the model file imported from this URDF is invalid (see derive import): line " +
-                                               std::to_string(e.pos().line) + ": " + e.reason());
+            throw InputError(at(e.pos()), e.reason());
         }
     }
     return load_model_text(read_input_file(path, max_model_file_bytes), path);
