@@ -240,6 +240,9 @@ private:
     // loop, not fully unrolled: unrolled, g++ -O2 needs 4 s for the Jacobian of a spatial
     // chain at nq = 6 and 47 s at nq = 12; an unrolled LtDL is n³/6 statements (measured).
     static constexpr unsigned unrolled_limit = recursive_unrolled_limit;
+    // Forward dynamics stays unrolled longer: its LtDL is n³/6 statements (816 at nq = 16) and
+    // unrolled it runs 2× faster than the loops at nq = 12 (bench/bench_scaling.py).
+    static constexpr unsigned forward_unrolled_limit = 16;
 
     void write_recursive(std::ostringstream& out) {
         using F = DynamicsFunction;
@@ -275,7 +278,7 @@ private:
         }
         from_program(out, F::gravity, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n",
                      {"p", "q"});
-        if (loops) {
+        if (n_ > forward_unrolled_limit) {
             out << "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n"
                    "template <class T>\ninline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {\n"
                    "    T M[nq * nq], L[nq * nq], inv_d[nq];\n"
@@ -343,26 +346,10 @@ private:
         }
     }
 
-    // The pieces of the loop forms, in namespace detail. Their operation counts, times the
-    // calls a loop makes, are what --stats reports for the functions built from them.
-    void write_loop_helpers(std::ostringstream& out) {
-        using F = DynamicsFunction;
-        CoordinateTree tree = coordinate_tree(model_);
-        auto list = [](const std::vector<int>& v) {
-            std::string s;
-            for (int x : v) s += std::to_string(x) + ", ";
-            return s;
-        };
-        std::vector<int> input_coordinate;
-        for (const auto& u : model_.inputs) input_coordinate.push_back(static_cast<int>(u.coordinate));
-        input_coordinate.push_back(-1);
-        out << "namespace detail {\n\n"
-            << "/// Coordinates in tree order (parents first), the position of each one's nearest moving\n"
-               "/// ancestor (-1: none), and the coordinate each input acts on (then -1).\n"
-            << "constexpr int tree_order[nq] = {" << list(tree.order) << "};\n"
-            << "constexpr int tree_parent[nq] = {" << list(tree.parent) << "};\n"
-            << "constexpr int input_coordinate[nu + 1] = {" << list(input_coordinate) << "};\n\n";
+    // LtDL along a general tree: the walks follow tree_parent, so branches cost nothing.
+    static void write_tree_solvers(std::ostringstream& out) {
         out << "/// M = L^T D L along the tree (Featherstone's LTDL: leaves first, so branches make no fill-in):\n"
+
                "/// L[k + nq*i] for each ancestor position i of position k, and 1/D.\n"
                "template <class T>\ninline void ltdl_factor(const T* M, T* L, T* inv_d) noexcept {\n"
                "    for (int k = 0; k < nq; ++k)\n"
@@ -387,6 +374,60 @@ private:
                "        for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) y[k] = y[k] - L[k + nq * i] * y[i];\n"
                "    for (int k = 0; k < nq; ++k) b[tree_order[k]] = y[k];\n"
                "}\n\n";
+    }
+
+    // A chain (every coordinate the child of the one before): the same factorization as dense
+    // loops with constant bounds, which the compiler unrolls and vectorizes.
+    static void write_chain_solvers(std::ostringstream& out) {
+        out << "/// M = L^T D L from the last coordinate up (a chain: every earlier coordinate is an ancestor):\n"
+               "/// L[k + nq*i] for i < k, and 1/D.\n"
+               "template <class T>\ninline void ltdl_factor(const T* M, T* L, T* inv_d) noexcept {\n"
+               "    for (int i = 0; i < nq * nq; ++i) L[i] = M[i];\n"
+               "    for (int k = nq - 1; k >= 0; --k) {\n"
+               "        inv_d[k] = T(1) / L[k + nq * k];\n"
+               "        for (int i = k - 1; i >= 0; --i) {\n"
+               "            const T a = L[k + nq * i] * inv_d[k];\n"
+               "            for (int j = 0; j <= i; ++j) L[i + nq * j] = L[i + nq * j] - a * L[k + nq * j];\n"
+               "            L[k + nq * i] = a;\n"
+               "        }\n"
+               "    }\n"
+               "}\n\n"
+               "/// b = M^-1 b in place, from ltdl_factor's L and 1/D.\n"
+               "template <class T>\ninline void ltdl_solve(const T* L, const T* inv_d, T* b) noexcept {\n"
+               "    for (int k = nq - 1; k >= 0; --k)\n"
+               "        for (int i = 0; i < k; ++i) b[i] = b[i] - L[k + nq * i] * b[k];\n"
+               "    for (int k = 0; k < nq; ++k) b[k] = b[k] * inv_d[k];\n"
+               "    for (int k = 0; k < nq; ++k)\n"
+               "        for (int i = 0; i < k; ++i) b[k] = b[k] - L[k + nq * i] * b[i];\n"
+               "}\n\n";
+    }
+
+    // The pieces of the loop forms, in namespace detail. Their operation counts, times the
+    // calls a loop makes, are what --stats reports for the functions built from them.
+    void write_loop_helpers(std::ostringstream& out) {
+        using F = DynamicsFunction;
+        CoordinateTree tree = coordinate_tree(model_);
+        auto list = [](const std::vector<int>& v) {
+            std::string s;
+            for (int x : v) s += std::to_string(x) + ", ";
+            return s;
+        };
+        std::vector<int> input_coordinate;
+        for (const auto& u : model_.inputs) input_coordinate.push_back(static_cast<int>(u.coordinate));
+        input_coordinate.push_back(-1);
+        out << "namespace detail {\n\n"
+            << "/// Coordinates in tree order (parents first), the position of each one's nearest moving\n"
+               "/// ancestor (-1: none), and the coordinate each input acts on (then -1).\n"
+            << "constexpr int tree_order[nq] = {" << list(tree.order) << "};\n"
+            << "constexpr int tree_parent[nq] = {" << list(tree.parent) << "};\n"
+            << "constexpr int input_coordinate[nu + 1] = {" << list(input_coordinate) << "};\n\n";
+        bool chain = true;
+        for (unsigned k = 0; k < n_; ++k) chain = chain && tree.order[k] == static_cast<int>(k) && tree.parent[k] == static_cast<int>(k) - 1;
+        if (chain) {
+            write_chain_solvers(out);
+        } else {
+            write_tree_solvers(out);
+        }
         std::size_t at = stats_.size();
         from_program(out, F::mass_and_bias, "void mass_and_bias(const Params<T>& p, const T* q, const T* dq, T* M, T* h)",
                      "/// M(q) [nq × nq] (CRBA) and h = C dq + G [nq] (RNEA), sharing one set of sin/cos.\n", {"p", "q", "dq"});
