@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
 #include <random>
 
 #include "diagnostics.hpp"
@@ -281,4 +284,23 @@ TEST_CASE("the KR5 cut at 200 places and with bytes flipped: an InputError with 
         }
     }
     CHECK(errors >= 200);  // every cut file is broken; a flip may land in a comment or a number
+}
+
+TEST_CASE("derive generate of a URDF prints its warnings once, and later messages point at URDF lines") {
+    std::string dir = temp_folder("urdf-generate-warn");
+    RunResult w = run(derive_binary() + " generate '" + data("features.urdf") + "' -o '" + dir + "' --formulation recursive", " 2>&1 >/dev/null");
+    CHECK(w.out == data("features.urdf") + ":13:5: warning: joint '/zeta': damping 0.5 and friction 0.1 dropped: "
+                                           "the model file cannot express dissipation yet\n");
+    // A message from past the importer (here: the symbolic form of the 7-joint WAM is too large
+    // for diff) names a line of the URDF that holds a link or a joint, not a line of the imported text.
+    RunResult d = run(derive_binary() + " diff '" + wam_path + "' '" + wam_path + "'");
+    INFO(d.out);
+    CHECK(d.status == 2);
+    REQUIRE(d.out.rfind(std::string(wam_path) + ":", 0) == 0);
+    int line = std::atoi(d.out.c_str() + std::strlen(wam_path) + 1);
+    std::istringstream urdf(read_file(wam_path));
+    std::string text;
+    for (int k = 0; k < line && std::getline(urdf, text); ++k) {
+    }
+    CHECK((text.find("<link") != std::string::npos || text.find("<joint") != std::string::npos));
 }
