@@ -164,7 +164,7 @@ TEST_CASE("the KR5: names kept, a tilted world link, 1e-20 inertia products kept
     CHECK(k.warnings.empty());
 }
 
-TEST_CASE("document order, not urdfdom's alphabetical maps; literals, limits, renames, warnings") {
+TEST_CASE("document order, not urdfdom's alphabetical maps, and literals, limits, renames, warnings") {
     derive::UrdfImport f = derive::import_urdf_file(data("features.urdf"));
     toml::table t = toml::parse(f.model_toml);
     CHECK(f.model_name == "test_bot_2");
@@ -210,7 +210,7 @@ TEST_CASE("a UTF-8 byte order mark and a DOCTYPE are XML, not errors") {
               .coordinates == 1);
 }
 
-TEST_CASE("a robot without a name takes the file's stem; --name overrides; a bad --name is refused") {
+TEST_CASE("a robot without a name takes the file's stem, --name overrides it, a bad --name is refused") {
     derive::UrdfImport a = derive::import_urdf_file(data("tilted arm.urdf"));
     CHECK(a.model_name == "tilted_arm");
     CHECK(derive::import_urdf_file(data("tilted arm.urdf"), "arm2").model_name == "arm2");
@@ -218,7 +218,7 @@ TEST_CASE("a robot without a name takes the file's stem; --name overrides; a bad
                          derive::InputError);
 }
 
-TEST_CASE("derive import writes the model file and prints the mapping; a file name with spaces works") {
+TEST_CASE("derive import writes the model file and prints the mapping, and a file name with spaces works") {
     std::string dir = temp_folder("urdf-import");
     RunResult r = run(derive_binary() + " import '" + wam_path + "' -o '" + dir + "/my wam.toml'");
     INFO(r.out);
@@ -235,7 +235,7 @@ TEST_CASE("derive import writes the model file and prints the mapping; a file na
                                            "the model file cannot express dissipation yet\n");
 }
 
-TEST_CASE("each bad URDF in tests/data/urdf/bad gets its one message at its line; nothing is written") {
+TEST_CASE("each bad URDF in tests/data/urdf/bad gets its one message at its line, and nothing is written") {
     const std::string dir = data("bad");
     auto files = files_in(dir);
     CHECK(files.size() >= 19);
