@@ -53,6 +53,13 @@ private:
     GiNaC::exmap map_;
 };
 
+OpCount program_ops(const Program& program) {
+    OpCount ops;
+    for (const auto& st : program.statements()) ops += count_operations(st.value);
+    for (const auto& o : program.outputs()) ops += count_operations(o.value);
+    return ops;
+}
+
 // Text from the model file as comment lines: a newline cannot end the comment, and a
 // trailing backslash cannot continue it onto the next line.
 std::string comment_lines(const std::string& text) {
@@ -278,7 +285,15 @@ private:
         }
         from_program(out, F::gravity, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n",
                      {"p", "q"});
-        if (n_ > forward_unrolled_limit) {
+        // Forward dynamics: whichever of the articulated-body algorithm and CRBA + RNEA + LtDL
+        // (unrolled, or its loops for large trees) has fewer operations for this model.
+        const long aba_ops = program_ops(recursive_program(model_, F::forward_dynamics_aba)).total();
+        const long crba_ops = n_ > forward_unrolled_limit ? forward_ops_.total() : program_ops(recursive_program(model_, F::forward_dynamics)).total();
+        if (aba_ops < crba_ops) {
+            from_program(out, F::forward_dynamics_aba, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
+                         "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (articulated-body algorithm).\n",
+                         {"p", "q", "dq", "u"});
+        } else if (n_ > forward_unrolled_limit) {
             out << "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n"
                    "template <class T>\ninline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {\n"
                    "    T M[nq * nq], L[nq * nq], inv_d[nq];\n"

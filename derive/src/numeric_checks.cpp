@@ -101,12 +101,12 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
         MatrixXd C = (Mdot + V - V.transpose()) / 2;
         return std::vector<double>(C.data(), C.data() + n * n);
     };
-    Evaluated G_of(model, F::gravity), h_of(model, F::bias),
+    Evaluated aba_of(model, F::forward_dynamics_aba), G_of(model, F::gravity), h_of(model, F::bias),
         K_of(model, F::kinetic_energy), U_of(model, F::potential_energy), fd_of(model, F::forward_dynamics), id_of(model, F::inverse_dynamics);
     std::mt19937_64 rng(20261214);
     std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-2, 2);
     const VectorXd none = VectorXd::Zero(n), no_u = VectorXd::Zero(nu);
-    Worst symmetric, definite, c_at_rest, skew, gradient, bias, energy, inverse;
+    Worst symmetric, definite, c_at_rest, skew, gradient, bias, energy, inverse, articulated;
     double smallest_pivot = INFINITY;
     std::string pivot_where;
     for (int s = 0; s < samples; ++s) {
@@ -150,6 +150,8 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
         energy.take(std::fabs(K - K2) / (std::fabs(K2) + 1e-300), at.str());
         VectorXd ddq = as_vector(fd_of(q, dq, none, u)), Q = as_vector(id_of(q, dq, ddq, no_u)), Qu = VectorXd::Zero(n);
         for (long k = 0; k < nu; ++k) Qu[static_cast<long>(model.inputs[static_cast<std::size_t>(k)].coordinate)] += u[k];
+        VectorXd ddq_aba = as_vector(aba_of(q, dq, none, u));
+        articulated.take((ddq_aba - ddq).cwiseAbs().maxCoeff() / (1 + ddq.cwiseAbs().maxCoeff()), at.str());
         inverse.take((Q - Qu).cwiseAbs().maxCoeff() / (M.cwiseAbs().maxCoeff() * ddq.cwiseAbs().maxCoeff() + h.cwiseAbs().maxCoeff() + 1e-300),
                      at.str());
     }
@@ -173,6 +175,7 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
     add("h = C dq + G (numeric)", bias, 1e-9);
     add("K = dq' M dq / 2 (numeric)", energy, 1e-9);
     add("inverse_dynamics(forward_dynamics(u)) = Q(u) (numeric)", inverse, 1e-9);
+    add("articulated-body forward dynamics = CRBA + LtDL (numeric)", articulated, 1e-9);
     return out;
 }
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "printer.hpp"
+
 namespace derive {
 
 using GiNaC::ex;
@@ -39,7 +41,9 @@ bool is_program_atom(const ex& e) {
     if (is_a<GiNaC::mul>(e) && e.nops() == 2)
         return (is_a<GiNaC::numeric>(e.op(0)) && is_a<GiNaC::symbol>(e.op(1))) ||
                (is_a<GiNaC::numeric>(e.op(1)) && is_a<GiNaC::symbol>(e.op(0)));
-    if (is_a<GiNaC::power>(e)) return is_a<GiNaC::symbol>(e.op(0)) && is_integer_numeric(e.op(1));
+    // x^2 is an atom (printed x*x where used); 1/x is not: bound once, every use multiplies.
+    if (is_a<GiNaC::power>(e))
+        return is_a<GiNaC::symbol>(e.op(0)) && is_integer_numeric(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_positive();
     return false;
 }
 
@@ -48,10 +52,35 @@ ex Program::let(const ex& value) {
     return is_program_atom(a) ? a : bind(a);
 }
 
+// GiNaC orders operands by hashes that change from process to process; temporaries are
+// created in the order of their printed text instead, so the numbering is reproducible.
+// (Atoms create no temporary, so only the others need the order.)
+std::vector<ex> Program::in_stable_order(const ex& e) {
+    std::vector<std::pair<std::string, ex>> keyed;
+    std::vector<ex> atoms;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+        if (is_program_atom(e.op(i))) atoms.push_back(e.op(i));
+        else keyed.emplace_back(stable_print(e.op(i)), e.op(i));
+    }
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& k : keyed) atoms.push_back(k.second);
+    return atoms;
+}
+
 // Reduces e to a sum of products of atoms, binding every deeper level to a temporary.
 ex Program::atomize(const ex& e) {
     if (is_a<GiNaC::numeric>(e) || is_a<GiNaC::symbol>(e) || is_a<GiNaC::constant>(e)) return e;
     if (is_a<GiNaC::add>(e)) {
+        // The factors of every term first, in one stable order, then the terms.
+        std::vector<std::pair<std::string, ex>> pending;
+        for (std::size_t i = 0; i < e.nops(); ++i) {
+            const ex& term = e.op(i);
+            std::vector<ex> parts = is_a<GiNaC::mul>(term) ? in_stable_order(term) : std::vector<ex>{term};
+            for (const ex& f : parts)
+                if (!is_program_atom(f)) pending.emplace_back(stable_print(f), f);
+        }
+        std::stable_sort(pending.begin(), pending.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (const auto& f : pending) let(f.second);
         ex sum = 0;
         for (std::size_t i = 0; i < e.nops(); ++i) {
             const ex& term = e.op(i);
@@ -67,7 +96,7 @@ ex Program::atomize(const ex& e) {
     }
     if (is_a<GiNaC::mul>(e)) {
         ex product = 1;
-        for (std::size_t i = 0; i < e.nops(); ++i) product *= let(e.op(i));
+        for (const ex& f : in_stable_order(e)) product *= let(f);
         return product;
     }
     if (is_a<GiNaC::power>(e)) {
@@ -81,6 +110,7 @@ ex Program::atomize(const ex& e) {
             explicit Atoms(Program& program) : p(program) {}
             ex operator()(const ex& x) override { return p.let(x); }
         } atoms(*this);
+        for (const ex& arg : in_stable_order(e)) let(arg);
         ex call = e.map(atoms);
         return is_program_atom(call) ? call : bind(call);  // sin(0) evaluates to 0
     }
@@ -97,7 +127,9 @@ ex Program::bind(const ex& value) {
 }
 
 GiNaC::symbol Program::push(const ex& value) {
-    GiNaC::symbol t("t");
+    // A unique name: the printers order operands by name, so equal names would fall back on
+    // GiNaC's per-process order.
+    GiNaC::symbol t("t" + std::to_string(statements_.size()));
     statements_.push_back({t, value});
     ids_.emplace(t, static_cast<int>(statements_.size() - 1));
     return t;

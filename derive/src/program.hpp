@@ -62,6 +62,7 @@ public:
 private:
     using ExMap = std::unordered_map<GiNaC::ex, GiNaC::ex, std::hash<GiNaC::ex>, GiNaC::ex_is_equal>;
     GiNaC::ex atomize(const GiNaC::ex& e);
+    std::vector<GiNaC::ex> in_stable_order(const GiNaC::ex& e);
     GiNaC::ex bind(const GiNaC::ex& value);
     GiNaC::symbol push(const GiNaC::ex& value);
     /// Id of a symbol: its statement's index for a temporary, −1, −2, ... for inputs.

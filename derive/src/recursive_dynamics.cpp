@@ -257,6 +257,136 @@ public:
         return x;
     }
 
+    // --- articulated-body algorithm (Featherstone 2008, Table 7.1), 6×6 in body coordinates ---
+    using Vec6 = std::array<ex, 6>;
+    using Mat6 = std::array<ex, 36>;  // row-major, acting on [ω; v], giving [n; f]
+
+    Mat6 rigid(const Inertia& I) {
+        Mat6 A;
+        A.fill(0);
+        const Vec3& h = I.h;
+        Mat3 H = {0, -h[2], h[1], h[2], 0, -h[0], -h[1], h[0], 0};  // [h]×
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) {
+                A[6 * r + c] = I.I[3 * r + c];
+                A[6 * r + c + 3] = H[3 * r + c];
+                A[6 * (r + 3) + c] = -H[3 * r + c];
+            }
+        for (int r = 0; r < 3; ++r) A[6 * (r + 3) + r + 3] = I.m;
+        return A;
+    }
+    Vec6 mul6(const Mat6& A, const Vec6& x) {
+        Vec6 y;
+        for (int r = 0; r < 6; ++r) {
+            ex e = 0;
+            for (int c = 0; c < 6; ++c) e += A[6 * r + c] * x[c];
+            y[r] = p_.let(e);
+        }
+        return y;
+    }
+    /// Xᵀ A X for the transform X of body i: A from i's coordinates into λ's.
+    Mat6 congruence(unsigned i, const Mat6& A) {
+        const Mat3& E = E_[i];
+        const Vec3& r = r_[i];
+        Mat3 Rx = {0, -r[2], r[1], r[2], 0, -r[0], -r[1], r[0], 0};
+        Mat3 F = mul(E, Rx);
+        Mat6 X;
+        X.fill(0);
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+                X[6 * a + b] = E[3 * a + b];
+                X[6 * (a + 3) + b + 3] = E[3 * a + b];
+                X[6 * (a + 3) + b] = p_.let(-F[3 * a + b]);
+            }
+        Mat6 AX, out;
+        for (int a = 0; a < 6; ++a)
+            for (int b = 0; b < 6; ++b) {
+                ex e = 0;
+                for (int k = 0; k < 6; ++k) e += A[6 * a + k] * X[6 * k + b];
+                AX[6 * a + b] = p_.let(e);
+            }
+        for (int a = 0; a < 6; ++a)
+            for (int b = a; b < 6; ++b) {  // symmetric: the upper triangle, mirrored
+                ex e = 0;
+                for (int k = 0; k < 6; ++k) e += X[6 * k + a] * AX[6 * k + b];
+                out[6 * a + b] = out[6 * b + a] = p_.let(e);
+            }
+        return out;
+    }
+    static Vec6 join(const Vec3& a, const Vec3& b) { return {a[0], a[1], a[2], b[0], b[1], b[2]}; }
+    static Vec3 top(const Vec6& x) { return {x[0], x[1], x[2]}; }
+    static Vec3 bottom(const Vec6& x) { return {x[3], x[4], x[5]}; }
+
+    /// ddq for the generalized forces `tau` (by coordinate) at velocities `rates`, gravity on.
+    std::vector<ex> aba(const std::vector<ex>& rates, std::vector<ex> tau) {
+        for (unsigned k = 0; k < n_; ++k) tau[k] = p_.let(tau[k] - potential_gradient(k));
+        const std::size_t N = nbodies();
+        std::vector<Motion> v = velocities(rates), c(N);
+        std::vector<Mat6> IA(N);
+        std::vector<Vec6> pA(N), U(N);
+        std::vector<ex> Dinv(N), u(N);
+        for (unsigned i = 0; i < N; ++i) {
+            c[i] = moves(i) ? cross_motion(v[i], joint_motion(i, rates[coordinate(i)])) : Motion{};
+            IA[i] = rigid(inertia_[i]);
+            Force b = cross_force(v[i], times(inertia_[i], v[i]));
+            pA[i] = join(b.n, b.f);
+        }
+        for (unsigned i = static_cast<unsigned>(N); i-- > 0;) {
+            Mat6 Ia = IA[i];
+            Vec6 pa = pA[i];
+            Vec6 ci = join(c[i].w, c[i].v);
+            if (moves(i)) {
+                Motion s = joint_motion(i, 1);
+                Vec6 S = join(s.w, s.v);
+                U[i] = mul6(IA[i], S);
+                ex D = 0, sp = 0;
+                for (int k = 0; k < 6; ++k) {
+                    D += S[k] * U[i][k];
+                    sp += S[k] * pA[i][k];
+                }
+                Dinv[i] = p_.let(1 / p_.let(D));
+                u[i] = p_.let(tau[coordinate(i)] - sp);
+                for (int a = 0; a < 6; ++a)
+                    for (int b = a; b < 6; ++b) Ia[6 * a + b] = Ia[6 * b + a] = p_.let(IA[i][6 * a + b] - U[i][a] * U[i][b] * Dinv[i]);
+                ex ud = p_.let(u[i] * Dinv[i]);
+                Vec6 Ic = mul6(Ia, ci);
+                for (int k = 0; k < 6; ++k) pa[k] = p_.let(pA[i][k] + Ic[k] + U[i][k] * ud);
+            } else {
+                Vec6 Ic = mul6(Ia, ci);
+                for (int k = 0; k < 6; ++k) pa[k] = p_.let(pA[i][k] + Ic[k]);
+            }
+            if (parent_[i] >= 0) {
+                unsigned l = static_cast<unsigned>(parent_[i]);
+                Mat6 up = congruence(i, Ia);
+                for (int k = 0; k < 36; ++k) IA[l][k] = p_.let(IA[l][k] + up[k]);
+                Force f = to_parent(i, {top(pa), bottom(pa)});
+                for (int k = 0; k < 3; ++k) {
+                    pA[l][k] = p_.let(pA[l][k] + f.n[k]);
+                    pA[l][k + 3] = p_.let(pA[l][k + 3] + f.f[k]);
+                }
+            }
+        }
+        Motion base;
+        if (model_.has_gravity) base.v = let({-model_.gravity[0], -model_.gravity[1], -model_.gravity[2]});
+        std::vector<Motion> a(N);
+        std::vector<ex> ddq(n_, ex(0));
+        for (unsigned i = 0; i < N; ++i) {
+            Motion ap = to_child(i, parent_[i] < 0 ? base : a[static_cast<unsigned>(parent_[i])]);
+            ap = {add(ap.w, c[i].w), add(ap.v, c[i].v)};
+            if (moves(i)) {
+                ex Ua = 0;
+                Vec6 A6 = join(ap.w, ap.v);
+                for (int k = 0; k < 6; ++k) Ua += U[i][k] * A6[k];
+                ex qdd = p_.let((u[i] - p_.let(Ua)) * Dinv[i]);
+                ddq[coordinate(i)] = qdd;
+                Motion s = joint_motion(i, qdd);
+                ap = {add(ap.w, s.w), add(ap.v, s.v)};
+            }
+            a[i] = ap;
+        }
+        return ddq;
+    }
+
 private:
     ex potential_gradient(unsigned k) {
         if (model_.potential.is_zero()) return 0;
@@ -371,7 +501,8 @@ std::vector<GiNaC::symbol> direction_symbols(const Model& model) {
     // One set per model, so that every program of the model names the same symbols.
     static std::map<std::string, std::vector<GiNaC::symbol>> made;
     std::vector<GiNaC::symbol>& s = made[model.name + "/" + std::to_string(model.nq())];
-    while (s.size() < 2 * model.nq()) s.emplace_back(s.size() < model.nq() ? "sq" : "sdq");
+    while (s.size() < 2 * model.nq())
+        s.emplace_back(s.size() < model.nq() ? "sq" + std::to_string(s.size()) : "sdq" + std::to_string(s.size() - model.nq()));
     return s;
 }
 
@@ -440,6 +571,7 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
             output_matrix("C", C);
             break;
         }
+        case DynamicsFunction::forward_dynamics_aba: output_vector("ddq", rec.aba(dq, input_forces(model))); break;
         case DynamicsFunction::mass_and_bias: {
             output_matrix("M", rec.crba());
             output_vector("h", rec.rnea(dq, zero, true));

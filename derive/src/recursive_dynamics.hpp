@@ -14,7 +14,8 @@ enum class DynamicsFunction {
     coriolis_matrix,    // C [nq × nq]: ½(Ṁ + ∂p/∂q − (∂p/∂q)ᵀ) with p = M q̇ (Christoffel: Ṁ − 2C skew)
     gravity,            // G [nq] (RNEA at rest)
     bias,               // h = C q̇ + G [nq] (RNEA at q̈ = 0)
-    forward_dynamics,   // ddq [nq]: M ddq = Q(u) − h
+    forward_dynamics,   // ddq [nq]: M ddq = Q(u) − h (CRBA, RNEA, LᵀDL)
+    forward_dynamics_aba,  // the same ddq by the articulated-body algorithm: O(n), fewer operations for long chains
     inverse_dynamics,   // Q [nq] = M ddq + h (RNEA)
     kinetic_energy,     // energy [1]
     potential_energy,   // energy [1]
