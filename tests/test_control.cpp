@@ -151,6 +151,29 @@ TEST_CASE("still balanced with the plant's m1, friction and motor constants off 
         }
 }
 
+TEST_CASE("all three groups off at once: 24 of the 27 combinations of 0.8, 1, 1.2 balance") {
+    // The three that do not: a pendulum 20 % heavier with a motor 20 % weaker (any friction):
+    // the voltage is saturated throughout the swing-up and the swing stalls ~0.65 rad short of
+    // upright within 10 s; a limit of ±10 V, stated in the README, not hidden.
+    auto model = make_rig();
+    int balanced = 0;
+    for (double m : {0.8, 1.0, 1.2})
+        for (double b : {0.8, 1.0, 1.2})
+            for (double k : {0.8, 1.0, 1.2}) {
+                auto plant = make_rig();
+                plant->set_parameter("m1", plant->parameter("m1") * m);
+                for (const char* n : {"b0", "b1"}) plant->set_parameter(n, plant->parameter(n) * b);
+                for (const char* n : {"kt", "ke"}) plant->set_parameter(n, plant->parameter(n) * k);
+                auto r = run_experiment(*plant, *model, ControllerSettings{}, Experiment{});
+                REQUIRE(r.complete);
+                const bool ok = check_balance(r.trajectory).balanced;
+                balanced += ok;
+                INFO("m1 x", m, ", friction x", b, ", motor x", k);
+                if (!(m == 1.2 && k == 0.8)) CHECK(ok);
+            }
+    CHECK(balanced >= 24);
+}
+
 TEST_CASE("sampled at 500 Hz with 2048-count encoders (rates from the angles) and still balanced") {
     auto plant = make_rig(), model = make_rig();
     Experiment e;

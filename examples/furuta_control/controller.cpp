@@ -36,9 +36,9 @@ Design design_lqr(const derive_runtime::Model& model, const ControllerSettings& 
 }
 
 SwingUpBalance::SwingUpBalance(const derive_runtime::Model& model, const ControllerSettings& s, double sample_period)
-    : model_(model), s_(s), period_(sample_period), design_(design_lqr(model, s)) {}
+    : model_(model), s_(s), period_(sample_period), design_(design_lqr(model, s)), target_(s.energy_margin) {}
 
-void SwingUpBalance::update(double, const double* y) {
+void SwingUpBalance::update(double t, const double* y) {
     if (s_.rate_filter > 0 && period_ > 0) {
         // A first-order low-pass filter on the backward difference: what an encoder-only
         // controller has for a rate (one count over one period would be 1.5 rad/s at 2048
@@ -56,7 +56,10 @@ void SwingUpBalance::update(double, const double* y) {
         theta0_ref_ = y[0];
     } else if (mode_ == balance && e1 > s_.release_angle) {
         mode_ = swing_up;
+        swing_since_ = t;
     }
+    const double over = t - swing_since_ - s_.ramp_after;
+    target_ = std::min(s_.margin_max, s_.energy_margin + (over > 0 ? s_.energy_ramp * over : 0.0));
 }
 
 double SwingUpBalance::swing_up_voltage(const double* x) const {
@@ -67,7 +70,7 @@ double SwingUpBalance::swing_up_voltage(const double* x) const {
     // that friction leaves E close to Er.
     const double E = pendulum_energy(model_, x);
     const double s = x[3] * std::cos(x[1]);
-    const double a = s_.swing_gain * (E - s_.energy_margin) * (s >= 0 ? 1.0 : -1.0);
+    const double a = s_.swing_gain * (E - target_) * (s >= 0 ? 1.0 : -1.0);
     // The voltage that gives the arm that acceleration, from the model (affine in V).
     double dx0[4], dx1[4];
     const double v0 = 0, v1 = 1;

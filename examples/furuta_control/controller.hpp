@@ -18,6 +18,10 @@ struct ControllerSettings {
     /// [J] the swing-up's target energy above upright at rest: a margin for a model that
     /// underestimates the energy the real pendulum needs (a heavier m1), and for friction.
     double energy_margin = 0.02;
+    /// [J/s] after `ramp_after` s of swing-up without a catch the target energy grows at this
+    /// rate, up to `margin_max`: a pendulum heavier than the model (it needs more energy than
+    /// the model says) swings ever higher until it reaches the catch region.
+    double energy_ramp = 0.05, ramp_after = 1.0, margin_max = 0.1;
     double catch_angle = 0.35;   ///< [rad] |θ1 wrapped| below which the LQR takes over
     double release_angle = 0.9;  ///< [rad] |θ1 wrapped| above which swing-up resumes (hysteresis)
     /// LQR weights on [θ0, θ1, θ̇0, θ̇1] and on V (Bryson's rule: 1/(largest acceptable value)²
@@ -45,6 +49,8 @@ Design design_lqr(const derive_runtime::Model& model, const ControllerSettings& 
 class SwingUpBalance final : public derive_runtime::Controller {
 public:
     SwingUpBalance(const derive_runtime::Model& model, const ControllerSettings& s, double sample_period);
+    /// The swing-up's target energy now [J] (energy_margin, ramped up while no catch comes).
+    double target_energy() const { return target_; }
     void update(double t, const double* y) override;
     void output(double t, const double* y, double* u) const override;
     int mode() const override { return mode_; }
@@ -58,6 +64,8 @@ private:
     Design design_;
     int mode_ = swing_up;
     double theta0_ref_ = 0;
+    double swing_since_ = 0;  // when the current swing-up began
+    double target_ = 0;       // the swing-up's current target energy (update() sets it)
     // Rates from the angles: the previous measured angles and the filtered rates.
     bool have_previous_ = false;
     double previous_[2] = {0, 0}, rate_[2] = {0, 0};
