@@ -24,12 +24,14 @@ add_library(derive_lib STATIC
   src/recursive_dynamics.cpp
   src/program_codegen.cpp
   src/numeric_checks.cpp
+  src/time_budget.cpp
   src/urdf_import.cpp
   src/import_command.cpp
   src/commands.cpp
 )
+find_package(Threads REQUIRED)
 target_include_directories(derive_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(derive_lib PUBLIC PkgConfig::GINAC PkgConfig::CLN PkgConfig::URDFDOM Eigen3::Eigen tomlplusplus::tomlplusplus
+target_link_libraries(derive_lib PUBLIC PkgConfig::GINAC PkgConfig::CLN PkgConfig::URDFDOM Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus
                       PRIVATE derive_warnings)
 target_compile_definitions(derive_lib PUBLIC DERIVE_VERSION="${PROJECT_VERSION}")
 

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
 
     EquationsOptions eq;
     CLI::App* equations = app.add_subcommand("equations", "Print K, U, L, the equations of motion, M, C and G");
-    equations->add_option("MODEL", eq.model, "Model file (TOML)")->required();
+    equations->add_option("MODEL", eq.model, "Model file (TOML), or a URDF robot description (.urdf)")->required();
     equations->add_option("--paper", eq.paper, "Paper transcription: cite its equation numbers");
     equations->add_option("--format", eq.format, "text, latex, markdown or html (one self-contained page, MathML)")
         ->check(CLI::IsMember({"text", "latex", "markdown", "html"}));
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
 
     CheckOptions check;
     CLI::App* check_cmd = app.add_subcommand("check", "Compare a paper's printed equations with the derivation, term by term");
-    check_cmd->add_option("MODEL", check.model, "Model file (TOML)")->required();
+    check_cmd->add_option("MODEL", check.model, "Model file (TOML), or a URDF robot description (.urdf)")->required();
     check_cmd->add_option("PAPER", check.paper, "Transcription of the paper's equations (TOML)")->required();
     check_cmd->add_flag("--json", check.json, "Print the result as JSON");
     check_cmd->add_option("--html", check.html, "Also write the report to FILE as one self-contained HTML page (MathML, side by side)");
@@ -46,14 +46,14 @@ int main(int argc, char** argv) {
 
     DiffOptions diff;
     CLI::App* diff_cmd = app.add_subcommand("diff", "Compare two models' K, U, L, M, C, G and Q term by term");
-    diff_cmd->add_option("MODEL_A", diff.model_a, "Model file (TOML)")->required();
+    diff_cmd->add_option("MODEL_A", diff.model_a, "Model file (TOML), or a URDF robot description (.urdf)")->required();
     diff_cmd->add_option("MODEL_B", diff.model_b, "Model file to compare with (same coordinates)")->required();
     diff_cmd->add_flag("--json", diff.json, "Print the result as JSON");
     diff_cmd->footer("Exit status: 0 when nothing differs, 1 when something differs, 2 on error.");
 
     GenerateCommandOptions gen;
     CLI::App* generate = app.add_subcommand("generate", "Write optimized, dependency-free C++ for M, C, G, dynamics, energies, Jacobians");
-    generate->add_option("MODEL", gen.model, "Model file (TOML)")->required();
+    generate->add_option("MODEL", gen.model, "Model file (TOML), or a URDF robot description (.urdf)")->required();
     generate->add_option("-o,--output", gen.output_dir, "Folder for <model name>.hpp")->required();
     generate->add_flag("--stats", gen.stats, "Print operation counts per function, before and after optimization");
     generate->add_flag("--no-cse", gen.no_cse, "Emit every output in full, without common-subexpression elimination");

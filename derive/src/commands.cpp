@@ -3,7 +3,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <iostream>
 
 #include "atomic_write.hpp"
@@ -16,6 +18,7 @@
 #include "paper_diff.hpp"
 #include "report.hpp"
 #include "structural_checks.hpp"
+#include "time_budget.hpp"
 
 namespace derive {
 namespace {
@@ -41,6 +44,14 @@ private:
     std::chrono::steady_clock::time_point last_, start_;
 };
 
+/// The symbolic commands end within --max-seconds even inside one long GiNaC call.
+std::string budget_message(const std::string& file, double seconds) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", seconds);
+    return file + ": error: the symbolic (Lagrangian) derivation of this model passed its time budget of " + buf +
+           " s (its size grows as 2^joints): derive generate uses the recursive formulation for tree-form models; or raise --max-seconds";
+}
+
 void emit(const std::string& text, const std::string& output) {
     if (output.empty() || output == "-") {
         std::cout << text;
@@ -53,6 +64,7 @@ void emit(const std::string& text, const std::string& output) {
 }  // namespace
 
 int run_equations(const CommonOptions& common, const EquationsOptions& options) {
+    Watchdog watchdog(common.max_seconds, budget_message(options.model, common.max_seconds));
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
@@ -67,12 +79,15 @@ int run_equations(const CommonOptions& common, const EquationsOptions& options) 
                           : options.format == "markdown" ? ReportFormat::markdown
                           : options.format == "html"     ? ReportFormat::html
                                                          : ReportFormat::text;
-    emit(equations_report(model, mech, paper.get(), format), options.output);
+    std::string report = equations_report(model, mech, paper.get(), format);
+    watchdog.disarm();
+    emit(report, options.output);
     timer.stage("report");
     return exit_ok;
 }
 
 int run_check(const CommonOptions& common, const CheckOptions& options) {
+    Watchdog watchdog(common.max_seconds, budget_message(options.model, common.max_seconds));
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
@@ -84,6 +99,8 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     timer.stage("diff");
     std::vector<CheckResult> checks = structural_checks(model, mech);
     timer.stage("structural checks");
+    std::string html = options.html.empty() ? std::string() : check_report_html(model, paper, diff, checks);
+    watchdog.disarm();
     bool structure_ok = true;
     for (const auto& c : checks) structure_ok = structure_ok && c.passed;
     if (options.json) {
@@ -95,7 +112,7 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     }
     timer.stage("print");
     if (!options.html.empty()) {
-        write_files_atomically({{options.html, check_report_html(model, paper, diff, checks)}});
+        write_files_atomically({{options.html, html}});
         timer.stage("html");
     }
     return diff.any_differs() || !structure_ok ? exit_differs : exit_ok;
@@ -173,15 +190,21 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
         formulation = "recursive";
         // Measured on chains: from nq = 3 on the recursive form has fewer operations (and the
         // symbolic one takes seconds at nq = 4), so only the smallest trees are derived both ways.
-        if (options.formulation == "auto" && model.nq() <= 3) {
-            try {
-                GeneratedHeader lagrange = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, timer);
-                if (forward_dynamics_ops(lagrange) < forward_dynamics_ops(header)) {
-                    header = lagrange;
-                    formulation = "lagrange";
-                }
-            } catch (const InputError&) {
-                // Too large symbolically (world_form's limit): the recursive one stands.
+        bool tilted = false;  // origin angles multiply every symbolic entry: the recursive form wins
+        for (const Body& b : model.bodies)
+            for (const auto& a : b.origin_rpy) tilted = tilted || !a.is_zero();
+        if (options.formulation == "auto" && model.nq() <= 3 && !tilted) {
+            // In a child process with a time limit: GiNaC cannot be interrupted, and a tree
+            // with symbolic origin angles can be small in joints yet huge symbolically.
+            StageTimer quiet(false);
+            std::optional<std::string> text = run_in_child(std::min(common.max_seconds, 3.0), [&] {
+                GeneratedHeader h = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, quiet);
+                return std::to_string(forward_dynamics_ops(h)) + "\n" + h.text;
+            });
+            timer.stage(text ? "lagrange (compared)" : "lagrange (too large, skipped)");
+            if (text && std::stol(text->substr(0, text->find('\n'))) < forward_dynamics_ops(header)) {
+                header = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, quiet);
+                formulation = "lagrange";
             }
         }
     } else {
@@ -211,6 +234,7 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
 namespace derive {
 
 int run_diff(const CommonOptions& common, const DiffOptions& options) {
+    Watchdog watchdog(common.max_seconds, budget_message(options.model_a + ", " + options.model_b, common.max_seconds));
     StageTimer timer(common.verbose);
     Model a = load_model_file(options.model_a);
     Model b = load_model_file(options.model_b);
@@ -219,6 +243,7 @@ int run_diff(const CommonOptions& common, const DiffOptions& options) {
     timer.stage("derive");
     ModelDiff diff = diff_models(a, ma, b, mb);
     timer.stage("diff");
+    watchdog.disarm();
     std::cout << (options.json ? to_json(diff) : to_text(diff));
     return diff.any_differs() ? exit_differs : exit_ok;
 }
