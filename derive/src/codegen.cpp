@@ -242,7 +242,7 @@ private:
         stats_.push_back({name.substr(0, name.find('(')), e.ops, e.ops});
     }
 
-    // Above this many coordinates, forward dynamics, C and the Jacobian are emitted as loops
+    // Above this many coordinates (8), forward dynamics, C and the Jacobian are emitted as loops
     // over generated pieces (CRBA, RNEA, directional derivatives) with the factorization as a
     // loop, not fully unrolled: unrolled, g++ -O2 needs 4 s for the Jacobian of a spatial
     // chain at nq = 6 and 47 s at nq = 12; an unrolled LtDL is n³/6 statements (measured).

@@ -34,7 +34,7 @@ GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const
 
 /// Above this many coordinates the recursive header builds forward dynamics, C and the
 /// Jacobian from loops over generated pieces instead of unrolling them (compile time).
-inline constexpr std::size_t recursive_unrolled_limit = 6;
+inline constexpr std::size_t recursive_unrolled_limit = 8;
 
 /// The header of a tree-form model from its recursive formulation (no symbolic M, C, G):
 /// cost polynomial in the number of joints.
