@@ -182,7 +182,7 @@ TEST_CASE("generate chooses the formulation: Lagrangian for world form and tiny 
         return run(derive_binary() + " generate '" + source_path(model) + "' -o '" + out + "' --stats " + extra);
     };
     CHECK(stats("derive/models/furuta_paper.toml").out.find("formulation: lagrange") != std::string::npos);
-    CHECK(stats("derive/models/furuta_tree.toml").out.find("formulation: lagrange") != std::string::npos);  // 41 against 95 operations
+    CHECK(stats("derive/models/furuta_tree.toml").out.find("formulation: lagrange") != std::string::npos);  // 57 against 97 operations in forward_dynamics
     RunResult chain = stats("tests/data/chain_spatial_12.toml");
     CHECK(chain.out.find("formulation: recursive") != std::string::npos);
     CHECK(chain.out.find("FAILED") == std::string::npos);
