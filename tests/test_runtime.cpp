@@ -304,7 +304,7 @@ TEST_CASE("dp5 stops with a clear message on a non-finite right-hand side and on
     CHECK(steps.error.find("dp5 took more than 2 steps") != std::string::npos);
 }
 
-TEST_CASE("parameters: an unknown name is an error, never 0.0; a singular M stops the integration") {
+TEST_CASE("parameters: an unknown name is an error, never 0.0, and a singular M stops the integration") {
     GeneratedModel<furuta_paper_api> m;
     CHECK_THROWS_WITH(m.parameter("mass"), doctest::Contains("unknown parameter 'mass' of furuta_paper; valid: I0, I1, L0"));
     CHECK(m.parameter("m1") == 0.2866);
@@ -379,7 +379,7 @@ TEST_CASE("closed loop: zero-order hold samples at the period, holds u, and equa
     CHECK(c.outputs >= cont.stats.rhs_evals);
 }
 
-TEST_CASE("closed loop: quantization and noise as an encoder and a noisy sensor, reproducibly; bad options refused") {
+TEST_CASE("closed loop: quantization and noise as an encoder and a noisy sensor, reproducibly, and bad options refused") {
     struct Recorder final : Controller {
         std::vector<double> seen;
         void update(double, const double* y) override { seen.push_back(y[1]); }
