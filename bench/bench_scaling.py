@@ -6,7 +6,10 @@ memory), g++ -O2 on the header, and forward_dynamics and rhs_jacobian against Mu
 pipeline (kinematics, comPos, crb, factorM, comVel, rne, solveM) and its forward-difference
 Jacobian on the same bodies, timed side by side in one process. Prints a table with ratios.
 
-    bench_scaling.py DERIVE_BINARY [--sizes 2,3,...] [--kinds planar,spatial] [--keep DIR]
+    bench_scaling.py DERIVE_BINARY [--sizes 2,3,...] [--kinds planar,spatial] [--urdf FILE ...] [--keep DIR]
+
+--urdf adds real robots (e.g. DART's KR5 and WAM): their header straight from the URDF, and
+MuJoCo loading the same file with its geometry stripped and its inertias kept as written.
 """
 import argparse, json, math, os, re, resource, shutil, subprocess, sys, tempfile, time, tomllib
 
@@ -58,6 +61,22 @@ def mjcf(kind, n, model_file):
     return "".join(out)
 
 
+def mujoco_urdf(path, out):
+    """The URDF for MuJoCo: visuals and collisions (meshes) removed; the compiler told to keep
+    the file's inertias and links."""
+    import xml.etree.ElementTree as ET
+    tree = ET.parse(path)
+    root = tree.getroot()
+    for link in root.findall("link"):
+        for tag in ("visual", "collision"):
+            for e in link.findall(tag):
+                link.remove(e)
+    m = ET.SubElement(root, "mujoco")
+    ET.SubElement(m, "compiler", inertiafromgeom="false", balanceinertia="false", boundmass="0", boundinertia="0",
+                  fusestatic="false", discardvisual="true")
+    tree.write(out)
+
+
 def ops(stats, function):
     m = re.search(rf"^{function} .*\((\d+) in all\)\s*$", stats, re.M)
     return int(m.group(1)) if m else 0
@@ -68,6 +87,7 @@ def main():
     ap.add_argument("derive")
     ap.add_argument("--sizes", default="2,3,4,6,8,12,20,30")
     ap.add_argument("--kinds", default="planar,spatial")
+    ap.add_argument("--urdf", nargs="*", default=[])
     ap.add_argument("--keep")
     a = ap.parse_args()
     work = a.keep or tempfile.mkdtemp(prefix="derive-scaling-")
@@ -90,6 +110,24 @@ def main():
                        fd_ops=ops(stats, "forward_dynamics"), jac_ops=ops(stats, "rhs_jacobian"), **t)
             rows.append(row)
             print(json.dumps(row), file=sys.stderr, flush=True)
+    for urdf in a.urdf:
+        out = os.path.join(work, "urdf-" + str(len(rows)))
+        os.makedirs(out, exist_ok=True)
+        gen_s, gen_mb, stats = run_measured([a.derive, "generate", urdf, "-o", out, "--stats"])
+        header = [f for f in os.listdir(out) if f.endswith(".hpp")][0]
+        name = header[:-4]
+        xml = os.path.join(out, name + ".mujoco.urdf")
+        mujoco_urdf(urdf, xml)
+        exe = os.path.join(out, name)
+        compile_s, _, _ = run_measured(["g++", "-O2", "-std=c++17", f"-DMODEL={name}", f"-I{out}",
+                                        os.path.join(HERE, "scaling_driver.cpp"), "-lmujoco", "-o", exe])
+        t = json.loads(subprocess.run([exe, xml], capture_output=True, text=True, check=True).stdout)
+        n = int(re.search(r"constexpr int nq = (\d+);", open(os.path.join(out, header)).read()).group(1))
+        row = dict(kind=os.path.basename(urdf), n=n, formulation=re.search(r"formulation: (\w+)", stats).group(1),
+                   generate_s=gen_s, generate_mb=gen_mb, compile_s=compile_s, fd_ops=ops(stats, "forward_dynamics"),
+                   jac_ops=ops(stats, "rhs_jacobian"), **t)
+        rows.append(row)
+        print(json.dumps(row), file=sys.stderr, flush=True)
     print("| chain | n | formulation | generate s | peak MB | compile s | FD ns | MuJoCo ns | FD / MuJoCo | Jacobian ns "
           "| MuJoCo FD Jacobian ns | Jacobian / MuJoCo | FD ops | Jacobian ops | max rel. diff ddq |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -99,7 +137,7 @@ def main():
               f"| {r['mujoco_fd_jacobian_ns']:.0f} | {r['jacobian_ns'] / r['mujoco_fd_jacobian_ns']:.3f} | {r['fd_ops']} | {r['jac_ops']} "
               f"| {r['max_rel_diff_ddq']:.1e} |")
     for kind in a.kinds.split(","):
-        big = [r for r in rows if r["kind"] == kind and r["n"] >= 6 and r["fd_ops"] > 0]
+        big = [r for r in rows if r["kind"] == kind and r["n"] >= 6 and r["fd_ops"] > 0]  # chains only
         if len(big) >= 2:
             x = np.log([r["n"] for r in big])
             for what in ("fd_ops", "jac_ops"):
