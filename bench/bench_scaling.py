@@ -77,6 +77,25 @@ def mujoco_urdf(path, out):
     tree.write(out)
 
 
+def measure(derive, model, mjcf_file, work, kind):
+    """One row: generate (wall, peak memory), compile the driver against the header, run it."""
+    gen_s, gen_mb, stats = run_measured([derive, "generate", model, "-o", work, "--stats"])
+    header = open(os.path.join(work, newest_header(work))).read()
+    name = re.search(r"^namespace (\w+) \{", header, re.M).group(1)
+    n = int(re.search(r"constexpr int nq = (\d+);", header).group(1))
+    exe = os.path.join(work, name)
+    compile_s, _, _ = run_measured(["g++", "-O2", "-std=c++17", f"-DMODEL={name}", f"-I{work}",
+                                    os.path.join(HERE, "scaling_driver.cpp"), "-lmujoco", "-o", exe])
+    t = json.loads(subprocess.run([exe, mjcf_file], capture_output=True, text=True, check=True).stdout)
+    return dict(kind=kind, n=n, formulation=re.search(r"formulation: (\w+)", stats).group(1), generate_s=gen_s,
+                generate_mb=gen_mb, compile_s=compile_s, fd_ops=ops(stats, "forward_dynamics"),
+                jac_ops=ops(stats, "rhs_jacobian"), **t)
+
+
+def newest_header(folder):
+    return max((f for f in os.listdir(folder) if f.endswith(".hpp")), key=lambda f: os.path.getmtime(os.path.join(folder, f)))
+
+
 def ops(stats, function):
     m = re.search(rf"^{function} .*\((\d+) in all\)\s*$", stats, re.M)
     return int(m.group(1)) if m else 0
@@ -98,34 +117,17 @@ def main():
             name = f"chain_{kind}_{n}"
             model = os.path.join(work, name + ".toml")
             open(model, "w").write(make_chain.chain(kind, n))
-            gen_s, gen_mb, stats = run_measured([a.derive, "generate", model, "-o", work, "--stats"])
-            formulation = re.search(r"formulation: (\w+)", stats).group(1)
             xml = os.path.join(work, name + ".xml")
             open(xml, "w").write(mjcf(kind, n, model))
-            exe = os.path.join(work, name)
-            compile_s, compile_mb, _ = run_measured(["g++", "-O2", "-std=c++17", f"-DMODEL={name}", f"-I{work}",
-                                                      os.path.join(HERE, "scaling_driver.cpp"), "-lmujoco", "-o", exe])
-            t = json.loads(subprocess.run([exe, xml], capture_output=True, text=True, check=True).stdout)
-            row = dict(kind=kind, n=n, formulation=formulation, generate_s=gen_s, generate_mb=gen_mb, compile_s=compile_s,
-                       fd_ops=ops(stats, "forward_dynamics"), jac_ops=ops(stats, "rhs_jacobian"), **t)
+            row = measure(a.derive, model, xml, work, kind)
             rows.append(row)
             print(json.dumps(row), file=sys.stderr, flush=True)
     for urdf in a.urdf:
         out = os.path.join(work, "urdf-" + str(len(rows)))
         os.makedirs(out, exist_ok=True)
-        gen_s, gen_mb, stats = run_measured([a.derive, "generate", urdf, "-o", out, "--stats"])
-        header = [f for f in os.listdir(out) if f.endswith(".hpp")][0]
-        name = header[:-4]
-        xml = os.path.join(out, name + ".mujoco.urdf")
+        xml = os.path.join(out, "robot.mujoco.urdf")
         mujoco_urdf(urdf, xml)
-        exe = os.path.join(out, name)
-        compile_s, _, _ = run_measured(["g++", "-O2", "-std=c++17", f"-DMODEL={name}", f"-I{out}",
-                                        os.path.join(HERE, "scaling_driver.cpp"), "-lmujoco", "-o", exe])
-        t = json.loads(subprocess.run([exe, xml], capture_output=True, text=True, check=True).stdout)
-        n = int(re.search(r"constexpr int nq = (\d+);", open(os.path.join(out, header)).read()).group(1))
-        row = dict(kind=os.path.basename(urdf), n=n, formulation=re.search(r"formulation: (\w+)", stats).group(1),
-                   generate_s=gen_s, generate_mb=gen_mb, compile_s=compile_s, fd_ops=ops(stats, "forward_dynamics"),
-                   jac_ops=ops(stats, "rhs_jacobian"), **t)
+        row = measure(a.derive, urdf, xml, out, os.path.basename(urdf))
         rows.append(row)
         print(json.dumps(row), file=sys.stderr, flush=True)
     print("| chain | n | formulation | generate s | peak MB | compile s | FD ns | MuJoCo ns | FD / MuJoCo | Jacobian ns "

@@ -5,24 +5,7 @@
 #include "cart_double_pendulum_tree.hpp"
 #include "chain_planar_6.hpp"
 #include "chain_spatial_12.hpp"
-
-#define DERIVE_INSTANTIATE(NS)                                                                  \
-    template <class T>                                                                          \
-    void instantiate_##NS() {                                                                   \
-        NS::Params<T> p;                                                                        \
-        T x[NS::nx] = {}, dx[NS::nx], u[NS::nu > 0 ? NS::nu : 1] = {}, M[NS::nq * NS::nq];       \
-        T A[NS::nx * NS::nx], B[NS::nx * (NS::nu > 0 ? NS::nu : 1)], v[NS::nq];                  \
-        NS::mass_matrix(p, x, M);                                                               \
-        NS::coriolis_matrix(p, x, x + NS::nq, M);                                               \
-        NS::gravity(p, x, v);                                                                   \
-        NS::forward_dynamics(p, x, x + NS::nq, u, v);                                           \
-        NS::inverse_dynamics(p, x, x + NS::nq, x, v);                                           \
-        T e = NS::kinetic_energy(p, x, x + NS::nq) + NS::potential_energy(p, x);                \
-        static_cast<void>(e);                                                                   \
-        NS::rhs(p, x, u, dx);                                                                   \
-        NS::rhs_jacobian(p, x, u, A, B);                                                        \
-        static_cast<void>(NS::parameter(p, 0));                                                 \
-    }
+#include "instantiate_generated.hpp"
 
 DERIVE_INSTANTIATE(chain_planar_6)
 DERIVE_INSTANTIATE(chain_spatial_12)

@@ -9,6 +9,7 @@
 
 #include "mechanics.hpp"
 #include "model_file.hpp"
+#include "numeric_checks.hpp"
 #include "program.hpp"
 #include "recursive_dynamics.hpp"
 #include "test_support.hpp"
@@ -21,31 +22,7 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-/// A recursive program evaluated at (q, dq, ddq, u) with the parameters' defaults.
-class Recursive {
-public:
-    Recursive(const derive::Model& m, derive::DynamicsFunction f) : model_(m), eval_(derive::recursive_program(m, f), inputs(m)) {}
-    std::vector<double> operator()(const VectorXd& q, const VectorXd& dq, const VectorXd& ddq, const VectorXd& u) const {
-        std::vector<double> in;
-        for (const VectorXd* v : {&q, &dq, &ddq, &u})
-            for (long i = 0; i < v->size(); ++i) in.push_back((*v)[i]);
-        for (const auto& p : model_.parameters) in.push_back(p.value);
-        return eval_.run(in);
-    }
-
-private:
-    static std::vector<GiNaC::symbol> inputs(const derive::Model& m) {
-        std::vector<GiNaC::symbol> s;
-        for (const auto& c : m.coordinates) s.push_back(c.q);
-        for (const auto& c : m.coordinates) s.push_back(c.dq);
-        for (const auto& c : m.coordinates) s.push_back(c.ddq);
-        for (const auto& u : m.inputs) s.push_back(u.symbol);
-        for (const auto& p : m.parameters) s.push_back(p.symbol);
-        return s;
-    }
-    const derive::Model& model_;
-    derive::ProgramEvaluator eval_;
-};
+using Recursive = derive::RecursiveFunction;
 
 double value(const ex& e, const GiNaC::exmap& at) { return GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e.subs(at))).to_double(); }
 

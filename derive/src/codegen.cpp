@@ -2,9 +2,6 @@
 #include "codegen.hpp"
 
 #include <cctype>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -220,23 +217,21 @@ private:
 
     void from_program(std::ostringstream& out, DynamicsFunction f, const std::string& signature, const std::string& doc,
                       const std::vector<std::string>& params, bool state_vector = false) {
-        auto t0 = std::chrono::steady_clock::now();
-        Program program = recursive_program(model_, f);
-        auto t1 = std::chrono::steady_clock::now();
+        emit_program(out, recursive_program(model_, f), signature, doc, params, state_vector);
+    }
+
+    void emit_program(std::ostringstream& out, const Program& program, const std::string& signature, const std::string& doc,
+                      const std::vector<std::string>& params, bool state_vector = false) {
         auto lvalue = [](const ProgramOutput& o) {
             return o.array == "energy" ? std::string("const T energy") : o.array + "[" + std::to_string(o.index) + "]";
         };
         EmittedProgram e = emit_cpp_program(program, input_slots(state_vector), lvalue);
-        if (std::getenv("DERIVE_PROFILE"))
-            std::fprintf(stderr, "%s: build %.1f ms, %zu statements, print %.1f ms\n", signature.c_str(),
-                         std::chrono::duration<double, std::milli>(t1 - t0).count(), program.statements().size(),
-                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count());
         out << doc << "template <class T>\ninline " << signature << " noexcept {\n";
         for (const auto& fn : e.functions) out << "    using std::" << fn << ";\n";
         for (const auto& p : params)
             if (!e.arguments_read.count(p)) out << "    static_cast<void>(" << p << ");\n";
         for (const auto& l : e.lines) out << "    " << l << "\n";
-        if (f == DynamicsFunction::kinetic_energy || f == DynamicsFunction::potential_energy) out << "    return energy;\n";
+        if (!program.outputs().empty() && program.outputs().front().array == "energy") out << "    return energy;\n";
         out << "}\n\n";
         std::string name = signature.substr(signature.find(' ') + 1);
         stats_.push_back({name.substr(0, name.find('(')), e.ops, e.ops});
@@ -287,10 +282,12 @@ private:
                      {"p", "q"});
         // Forward dynamics: whichever of the articulated-body algorithm and CRBA + RNEA + LtDL
         // (unrolled, or its loops for large trees) has fewer operations for this model.
-        const long aba_ops = program_ops(recursive_program(model_, F::forward_dynamics_aba)).total();
-        const long crba_ops = n_ > forward_unrolled_limit ? forward_ops_.total() : program_ops(recursive_program(model_, F::forward_dynamics)).total();
+        const Program aba = recursive_program(model_, F::forward_dynamics_aba);
+        const Program crba = n_ > forward_unrolled_limit ? Program() : recursive_program(model_, F::forward_dynamics);
+        const long aba_ops = program_ops(aba).total();
+        const long crba_ops = n_ > forward_unrolled_limit ? forward_ops_.total() : program_ops(crba).total();
         if (aba_ops < crba_ops) {
-            from_program(out, F::forward_dynamics_aba, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
+            emit_program(out, aba, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
                          "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (articulated-body algorithm).\n",
                          {"p", "q", "dq", "u"});
         } else if (n_ > forward_unrolled_limit) {
@@ -305,7 +302,7 @@ private:
                    "}\n\n";
             stats_.push_back({"forward_dynamics", forward_ops_, forward_ops_});
         } else {
-            from_program(out, F::forward_dynamics, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
+            emit_program(out, crba, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
                          "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n",
                          {"p", "q", "dq", "u"});
         }

@@ -45,12 +45,7 @@ private:
 };
 
 /// The symbolic commands end within --max-seconds even inside one long GiNaC call.
-std::string budget_message(const std::string& file, double seconds) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", seconds);
-    return file + ": error: the symbolic (Lagrangian) derivation of this model passed its time budget of " + buf +
-           " s (its size grows as 2^joints): derive generate uses the recursive formulation for tree-form models; or raise --max-seconds";
-}
+std::string budget_message(const std::string& file, double seconds) { return file + ": error: " + symbolic_budget_message(seconds); }
 
 void emit(const std::string& text, const std::string& output) {
     if (output.empty() || output == "-") {

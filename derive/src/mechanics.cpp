@@ -2,9 +2,9 @@
 #include "mechanics.hpp"
 
 #include <chrono>
-#include <cstdio>
 
 #include "diagnostics.hpp"
+#include "time_budget.hpp"
 #include "tree.hpp"
 
 namespace derive {
@@ -24,18 +24,18 @@ TrigCanonical trig_canonical_for(const Model& model) {
     return TrigCanonical(angles);
 }
 
+matrix elementary_rotation(char axis, const ex& angle) {
+    ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
+    switch (axis) {
+        case 'x': return matrix{{1, 0, 0}, {0, c, -s}, {0, s, c}};
+        case 'y': return matrix{{c, 0, s}, {0, 1, 0}, {-s, 0, c}};
+        default: return matrix{{c, -s, 0}, {s, c, 0}, {0, 0, 1}};
+    }
+}
+
 matrix rotation_matrix(const std::vector<ElementaryRotation>& factors) {
     matrix R = GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3));
-    for (const auto& f : factors) {
-        ex c = GiNaC::cos(f.angle), s = GiNaC::sin(f.angle);
-        matrix E(3, 3);
-        switch (f.axis) {
-            case 'x': E = matrix{{1, 0, 0}, {0, c, -s}, {0, s, c}}; break;
-            case 'y': E = matrix{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}; break;
-            default: E = matrix{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}; break;
-        }
-        R = R.mul(E);
-    }
+    for (const auto& f : factors) R = R.mul(elementary_rotation(f.axis, f.angle));
     return R;
 }
 
@@ -85,19 +85,10 @@ public:
     void check(const char* stage) const {
         if (seconds_ <= 0) return;
         double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        if (spent > seconds_)
-            throw InputError({model_.file, 0, 0}, std::string("the symbolic (Lagrangian) derivation of this model passed its time budget of ") +
-                                                      format_seconds(seconds_) + " s while deriving " + stage +
-                                                      " (its size grows as 2^joints): derive generate uses the recursive formulation "
-                                                      "for tree-form models; or raise --max-seconds");
+        if (spent > seconds_) throw InputError({model_.file, 0, 0}, symbolic_budget_message(seconds_, stage));
     }
 
 private:
-    static std::string format_seconds(double s) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%g", s);
-        return buf;
-    }
     const Model& model_;
     double seconds_;
     std::chrono::steady_clock::time_point start_;

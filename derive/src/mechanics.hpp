@@ -40,6 +40,9 @@ GiNaC::ex time_derivative(const Model& model, const GiNaC::ex& e);
 /// The trigonometric canonical form over the model's coordinates.
 TrigCanonical trig_canonical_for(const Model& model);
 
+/// Rotation by `angle` about the x, y or z axis (`axis` 'x', 'y' or 'z').
+GiNaC::matrix elementary_rotation(char axis, const GiNaC::ex& angle);
+
 /// Rotation matrix (world from body) of a product of elementary rotations.
 GiNaC::matrix rotation_matrix(const std::vector<ElementaryRotation>& factors);
 

@@ -367,14 +367,7 @@ private:
                 throw InputError(doc_.pos_of(r, "axis"), ctx + " orientation axis must be \"x\", \"y\" or \"z\", not \"" + axis + "\"");
             b.orientation.push_back({axis[0], expression(r, "angle", ctx + " orientation factor")});
         }
-        const toml::array& rows = doc_.required_array(t, "inertia", ctx);
-        if (rows.size() != 3) throw InputError(doc_.pos_of(rows), ctx + " inertia must be a 3×3 array of arrays");
-        for (unsigned i = 0; i < 3; ++i) {
-            const toml::array* row = rows[i].as_array();
-            if (!row || row->size() != 3) throw InputError(doc_.pos_of(rows[i]), ctx + " inertia row " + std::to_string(i) + " must have 3 entries");
-            for (unsigned j = 0; j < 3; ++j)
-                b.inertia(i, j) = expression((*row)[j], ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
-        }
+        read_inertia(t, b, ctx);
     }
 
     void read_potentials() {

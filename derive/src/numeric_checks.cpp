@@ -17,39 +17,6 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-/// One function's program, callable on (q, dq, ddq, u) with the parameters' defaults.
-class Evaluated {
-public:
-    Evaluated(const Model& model, DynamicsFunction f) : model_(model), eval_(recursive_program(model, f), inputs(model)) {}
-
-    std::vector<double> operator()(const VectorXd& q, const VectorXd& dq, const VectorXd& ddq, const VectorXd& u,
-                                   const VectorXd& sq = VectorXd(), const VectorXd& sdq = VectorXd()) const {
-        std::vector<double> in;
-        for (long i = 0; i < q.size(); ++i) in.push_back(q[i]);
-        for (long i = 0; i < dq.size(); ++i) in.push_back(dq[i]);
-        for (long i = 0; i < ddq.size(); ++i) in.push_back(ddq[i]);
-        for (long i = 0; i < u.size(); ++i) in.push_back(u[i]);
-        for (const auto& p : model_.parameters) in.push_back(p.value);
-        for (long i = 0; i < q.size(); ++i) in.push_back(sq.size() ? sq[i] : 0.0);
-        for (long i = 0; i < q.size(); ++i) in.push_back(sdq.size() ? sdq[i] : 0.0);
-        return eval_.run(in);
-    }
-
-private:
-    static std::vector<GiNaC::symbol> inputs(const Model& m) {
-        std::vector<GiNaC::symbol> s;
-        for (const auto& c : m.coordinates) s.push_back(c.q);
-        for (const auto& c : m.coordinates) s.push_back(c.dq);
-        for (const auto& c : m.coordinates) s.push_back(c.ddq);
-        for (const auto& u : m.inputs) s.push_back(u.symbol);
-        for (const auto& p : m.parameters) s.push_back(p.symbol);
-        for (const auto& d : direction_symbols(m)) s.push_back(d);
-        return s;
-    }
-    const Model& model_;
-    ProgramEvaluator eval_;
-};
-
 MatrixXd as_matrix(const std::vector<double>& v, long n) { return Eigen::Map<const MatrixXd>(v.data(), n, n); }
 VectorXd as_vector(const std::vector<double>& v) { return Eigen::Map<const VectorXd>(v.data(), static_cast<long>(v.size())); }
 
@@ -67,12 +34,37 @@ struct Worst {
 
 }  // namespace
 
+RecursiveFunction::RecursiveFunction(const Model& model, DynamicsFunction f)
+    : model_(model), eval_(recursive_program(model, f), inputs(model)) {}
+
+std::vector<double> RecursiveFunction::operator()(const VectorXd& q, const VectorXd& dq, const VectorXd& ddq, const VectorXd& u,
+                                                  const VectorXd& sq, const VectorXd& sdq) const {
+    std::vector<double> in;
+    for (const VectorXd* v : {&q, &dq, &ddq, &u})
+        for (long i = 0; i < v->size(); ++i) in.push_back((*v)[i]);
+    for (const auto& p : model_.parameters) in.push_back(p.value);
+    for (long i = 0; i < q.size(); ++i) in.push_back(sq.size() ? sq[i] : 0.0);
+    for (long i = 0; i < q.size(); ++i) in.push_back(sdq.size() ? sdq[i] : 0.0);
+    return eval_.run(in);
+}
+
+std::vector<GiNaC::symbol> RecursiveFunction::inputs(const Model& m) {
+    std::vector<GiNaC::symbol> s;
+    for (const auto& c : m.coordinates) s.push_back(c.q);
+    for (const auto& c : m.coordinates) s.push_back(c.dq);
+    for (const auto& c : m.coordinates) s.push_back(c.ddq);
+    for (const auto& u : m.inputs) s.push_back(u.symbol);
+    for (const auto& p : m.parameters) s.push_back(p.symbol);
+    for (const auto& d : direction_symbols(m)) s.push_back(d);
+    return s;
+}
+
 std::vector<CheckResult> numeric_structural_checks(const Model& model, int samples, bool unrolled_coriolis) {
     const long n = static_cast<long>(model.nq()), nu = static_cast<long>(model.nu());
     using F = DynamicsFunction;
     // A coordinate with no inertia (nothing its joint moves has mass) is reported before any
     // program divides by its pivot.
-    Evaluated M_of(model, F::mass_matrix);
+    RecursiveFunction M_of(model, F::mass_matrix);
     {
         VectorXd q = VectorXd::Constant(n, 0.5), none = VectorXd::Zero(n);
         MatrixXd M = as_matrix(M_of(q, none, none, VectorXd::Zero(nu)), n);
@@ -88,7 +80,7 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
             }
     }
     // C as the header computes it: one program, or columns of directional derivatives of p = M dq.
-    Evaluated C_unrolled(model, unrolled_coriolis ? F::coriolis_matrix : F::gravity), dp_of(model, F::momentum_tangent);
+    RecursiveFunction C_unrolled(model, unrolled_coriolis ? F::coriolis_matrix : F::gravity), dp_of(model, F::momentum_tangent);
     auto C_of = [&](const VectorXd& q, const VectorXd& dq, const VectorXd&, const VectorXd& u) -> std::vector<double> {
         if (unrolled_coriolis) return C_unrolled(q, dq, VectorXd::Zero(n), u);
         MatrixXd Mdot(n, n), V(n, n);
@@ -101,7 +93,7 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
         MatrixXd C = (Mdot + V - V.transpose()) / 2;
         return std::vector<double>(C.data(), C.data() + n * n);
     };
-    Evaluated aba_of(model, F::forward_dynamics_aba), G_of(model, F::gravity), h_of(model, F::bias),
+    RecursiveFunction aba_of(model, F::forward_dynamics_aba), G_of(model, F::gravity), h_of(model, F::bias),
         K_of(model, F::kinetic_energy), U_of(model, F::potential_energy), fd_of(model, F::forward_dynamics), id_of(model, F::inverse_dynamics);
     std::mt19937_64 rng(20261214);
     std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-2, 2);

@@ -2,12 +2,31 @@
 // whose symbolic M, C, G are too large to form.
 #pragma once
 
+#include <Eigen/Dense>
+
 #include <vector>
 
 #include "model.hpp"
+#include "program.hpp"
+#include "recursive_dynamics.hpp"
 #include "structural_checks.hpp"
 
 namespace derive {
+
+/// One function of the recursive formulation in double precision, at (q, dq, ddq, u) and the
+/// directions (sq, sdq) of the tangent programs (empty: zero), with the parameters' defaults.
+class RecursiveFunction {
+public:
+    RecursiveFunction(const Model& model, DynamicsFunction f);
+    std::vector<double> operator()(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                                   const Eigen::VectorXd& u, const Eigen::VectorXd& sq = Eigen::VectorXd(),
+                                   const Eigen::VectorXd& sdq = Eigen::VectorXd()) const;
+
+private:
+    static std::vector<GiNaC::symbol> inputs(const Model& m);
+    const Model& model_;
+    ProgramEvaluator eval_;
+};
 
 /// The identities of structural_checks(), evaluated in double precision from the recursive
 /// programs at `samples` seeded random states with the model's parameter values: M symmetric

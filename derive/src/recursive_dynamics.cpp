@@ -5,6 +5,9 @@
 // origin in λ coordinates).
 #include "recursive_dynamics.hpp"
 
+#include "mechanics.hpp"
+#include "tree.hpp"
+
 #include <array>
 
 namespace derive {
@@ -395,11 +398,10 @@ private:
 
     static Mat3 transpose(const Mat3& A) { return {A[0], A[3], A[6], A[1], A[4], A[7], A[2], A[5], A[8]}; }
 
-    static Mat3 elementary(char axis, const ex& angle) {
-        ex c = GiNaC::cos(angle), s = GiNaC::sin(angle);
-        if (axis == 'x') return {1, 0, 0, 0, c, -s, 0, s, c};
-        if (axis == 'y') return {c, 0, s, 0, 1, 0, -s, 0, c};
-        return {c, -s, 0, s, c, 0, 0, 0, 1};
+    static Mat3 as_mat3(const GiNaC::matrix& m) {
+        Mat3 A;
+        for (unsigned k = 0; k < 9; ++k) A[k] = m(k / 3, k % 3);
+        return A;
     }
 
     // E_i (i from λ) and r_i for every body: origin · joint motion.
@@ -407,17 +409,15 @@ private:
         for (unsigned i = 0; i < nbodies(); ++i) {
             const Body& b = model_.bodies[i];
             // URDF: R = Rz(yaw) Ry(pitch) Rx(roll), parent from joint frame.
-            Mat3 R0 = mul(mul(elementary('z', b.origin_rpy[2]), elementary('y', b.origin_rpy[1])), elementary('x', b.origin_rpy[0]));
+            Mat3 R0 = mul(mul(as_mat3(elementary_rotation('z', b.origin_rpy[2])), as_mat3(elementary_rotation('y', b.origin_rpy[1]))),
+                          as_mat3(elementary_rotation('x', b.origin_rpy[0])));
             Vec3 r = let(b.origin_xyz);
             Mat3 R = R0;
             if (b.joint.type == Joint::Type::revolute) {
-                // Rodrigues: cos q 1 + sin q [a]× + (1 − cos q) a aᵀ; zeros of a vanish.
-                const Vec3& a = b.joint.axis;
+                // Rodrigues with sin q, cos q and 1 − cos q as temporaries; zeros of the axis vanish.
                 ex q = model_.coordinates[b.joint.coordinate].q;
                 ex c = p_.let(GiNaC::cos(q)), s = p_.let(GiNaC::sin(q)), vc = p_.let(1 - c);
-                Mat3 Rj = {c + vc * a[0] * a[0], vc * a[0] * a[1] - s * a[2], vc * a[0] * a[2] + s * a[1],
-                           vc * a[1] * a[0] + s * a[2], c + vc * a[1] * a[1], vc * a[1] * a[2] - s * a[0],
-                           vc * a[2] * a[0] - s * a[1], vc * a[2] * a[1] + s * a[0], c + vc * a[2] * a[2]};
+                Mat3 Rj = as_mat3(axis_rotation(b.joint.axis, c, s, vc));
                 for (auto& x : Rj) x = p_.let(GiNaC::expand(x));
                 R = mul(R0, Rj);
             } else if (b.joint.type == Joint::Type::prismatic) {

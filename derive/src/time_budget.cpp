@@ -15,6 +15,14 @@
 
 namespace derive {
 
+std::string symbolic_budget_message(double seconds, const std::string& stage) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", seconds);
+    return std::string("the symbolic (Lagrangian) derivation of this model passed its time budget of ") + buf + " s" +
+           (stage.empty() ? "" : " while deriving " + stage) +
+           " (its size grows as 2^joints): derive generate uses the recursive formulation for tree-form models; or raise --max-seconds";
+}
+
 struct Watchdog::State {
     std::mutex m;
     std::condition_variable cv;

@@ -8,6 +8,10 @@
 
 namespace derive {
 
+/// "the symbolic (Lagrangian) derivation of this model passed its time budget of S s [while
+/// deriving STAGE] (...): <the way out>": one wording for every place that enforces the budget.
+std::string symbolic_budget_message(double seconds, const std::string& stage = "");
+
 /// While alive, ends the process with `message` on stderr and exit status 2 once `seconds`
 /// have passed (0: never). Nothing has been written by then: outputs are written after the
 /// symbolic work, and disarm() is called before writing.

@@ -19,6 +19,10 @@ struct JointTransform {
 };
 JointTransform joint_transform(const Model& model, const Body& body);
 
+/// Rotation about the unit vector `axis` given its cosine, sine and 1 − cosine (Rodrigues:
+/// c 1 + s [a]× + (1 − c) a aᵀ); the caller decides whether these are expressions or temporaries.
+GiNaC::matrix axis_rotation(const std::array<GiNaC::ex, 3>& axis, const GiNaC::ex& c, const GiNaC::ex& s, const GiNaC::ex& one_minus_c);
+
 /// The same model with every tree body's world position of its centre of mass and world
 /// rotation filled in (expanded). Throws InputError naming the body when an entry would
 /// have more than `max_terms` terms: the symbolic forms grow as 2^depth.
