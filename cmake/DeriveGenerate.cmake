@@ -1,9 +1,11 @@
 # derive_generate(): generate a model's C++ header (and optionally its Python module) at build time.
 #
-# derive_generate([TARGET <target>] MODEL <model.toml> [NAMESPACE <name>] [OUTPUT_DIR <dir>]
+# derive_generate([TARGET <target>] MODEL <model.toml> [NAMESPACE <name>] [OUTPUT_DIR <dir>] [C]
 #                 [PYTHON [PYTHON_OUTPUT_DIR <dir>]] [OPTIONS <derive options>...])
 #
-# Generates <name>.hpp from a model file and adds its folder to TARGET's include path. The
+# Generates <name>.hpp from a model file and adds its folder to TARGET's include path. With C,
+# generates the C99 <name>.h and <name>.c instead (`derive generate --c`) and compiles <name>.c
+# into TARGET (whose project must enable the C language). The
 # header is regenerated whenever the model file or derive changes. NAMESPACE defaults to the
 # model file's stem (furuta_paper.toml -> furuta_paper), which is also the header's name.
 # OPTIONS are passed to `derive generate` (e.g. --no-cse).
@@ -25,7 +27,7 @@ endif()
 set_property(GLOBAL PROPERTY DERIVE_PYTHON_MODULE_SOURCE "${DERIVE_PYTHON_MODULE_SOURCE}")
 
 function(derive_generate)
-  cmake_parse_arguments(ARG "PYTHON" "TARGET;MODEL;NAMESPACE;OUTPUT_DIR;PYTHON_OUTPUT_DIR" "OPTIONS" ${ARGN})
+  cmake_parse_arguments(ARG "PYTHON;C" "TARGET;MODEL;NAMESPACE;OUTPUT_DIR;PYTHON_OUTPUT_DIR" "OPTIONS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "derive_generate: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -58,6 +60,22 @@ function(derive_generate)
   else()
     message(FATAL_ERROR "derive_generate: no derive to run: find_package(derive), add derive as a subproject, "
                         "or set DERIVE_EXECUTABLE to a derive executable")
+  endif()
+
+  if(ARG_C)
+    if(NOT ARG_TARGET OR ARG_PYTHON)
+      message(FATAL_ERROR "derive_generate: C needs a TARGET to compile the source into, and no PYTHON")
+    endif()
+    set(c_files "${ARG_OUTPUT_DIR}/${ARG_NAMESPACE}.h" "${ARG_OUTPUT_DIR}/${ARG_NAMESPACE}.c")
+    add_custom_command(
+      OUTPUT ${c_files}
+      COMMAND "${tool}" generate "${model}" -o "${ARG_OUTPUT_DIR}" --namespace ${ARG_NAMESPACE} --c ${ARG_OPTIONS}
+      DEPENDS "${model}" ${tool_dependency}
+      COMMENT "derive generate --c ${ARG_NAMESPACE}.h ${ARG_NAMESPACE}.c"
+      VERBATIM)
+    target_sources(${ARG_TARGET} PRIVATE ${c_files})
+    target_include_directories(${ARG_TARGET} PRIVATE "${ARG_OUTPUT_DIR}")
+    return()
   endif()
 
   set(header "${ARG_OUTPUT_DIR}/${ARG_NAMESPACE}.hpp")

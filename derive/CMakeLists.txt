@@ -22,7 +22,9 @@ add_library(derive_lib STATIC
   src/program.cpp
   src/tree.cpp
   src/recursive_dynamics.cpp
-  src/program_codegen.cpp
+  src/function_code.cpp
+  src/emit_cpp.cpp
+  src/emit_c.cpp
   src/numeric_checks.cpp
   src/time_budget.cpp
   src/urdf_import.cpp

@@ -54,12 +54,13 @@ int main(int argc, char** argv) {
     GenerateCommandOptions gen;
     CLI::App* generate = app.add_subcommand("generate", "Write optimized, dependency-free C++ for M, C, G, dynamics, energies, Jacobians");
     generate->add_option("MODEL", gen.model, "Model file (TOML), or a URDF robot description (.urdf)")->required();
-    generate->add_option("-o,--output", gen.output_dir, "Folder for <model name>.hpp")->required();
+    generate->add_option("-o,--output", gen.output_dir, "Folder for <model name>.hpp (with --c: <model name>.h and .c)")->required();
+    generate->add_flag("--c", gen.c, "Write a C99 header and source (double only, names prefixed with the model's) instead of C++");
     generate->add_flag("--stats", gen.stats, "Print operation counts per function, before and after optimization");
     generate->add_flag("--no-cse", gen.no_cse, "Emit every output in full, without common-subexpression elimination");
     generate->add_option("--solve", gen.solve, "How forward dynamics solves M ddq = b: auto (closed form for nq <= 3), closed, ldlt")
         ->check(CLI::IsMember({"auto", "closed", "ldlt"}));
-    generate->add_option("--namespace", gen.name_space, "Namespace and header name instead of the model's name");
+    generate->add_option("--namespace", gen.name_space, "Namespace and header name instead of the model's name (C: the prefix)");
     generate->add_option("--formulation", gen.formulation,
                          "lagrange (symbolic M, C, G), recursive (unrolled RNEA/CRBA, tree-form models) or auto (by operation count)")
         ->check(CLI::IsMember({"auto", "lagrange", "recursive"}));

@@ -15,6 +15,16 @@
 
 #include <cmath>
 
+// Every function is usable in CUDA device code: nvcc defines __CUDACC__ (define
+// DERIVE_HOST_DEVICE yourself to override).
+#ifndef DERIVE_HOST_DEVICE
+#ifdef __CUDACC__
+#define DERIVE_HOST_DEVICE __host__ __device__
+#else
+#define DERIVE_HOST_DEVICE
+#endif
+#endif
+
 namespace rotary_double_pendulum {
 
 constexpr int nq = 3;
@@ -46,7 +56,7 @@ struct Params {
 
 /// Parameter number i (in parameter_names order), or nullptr.
 template <class T>
-inline T* parameter(Params<T>& p, int i) noexcept {
+DERIVE_HOST_DEVICE inline T* parameter(Params<T>& p, int i) noexcept {
     switch (i) {
         case 0: return &p.I0;
         case 1: return &p.I1;
@@ -64,9 +74,9 @@ inline T* parameter(Params<T>& p, int i) noexcept {
 
 /// Mass matrix M(q) [nq × nq], symmetric positive definite (composite-rigid-body algorithm).
 template <class T>
-inline void mass_matrix(const Params<T>& p, const T* q, T* M) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline void mass_matrix(const Params<T>& p, const T* q, T* M) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(q[1]);
     const T t1 = sin(q[1]);
     const T t2 = cos(q[2]);
@@ -125,9 +135,9 @@ inline void mass_matrix(const Params<T>& p, const T* q, T* M) noexcept {
 
 /// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.
 template <class T>
-inline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(q[1]);
     const T t1 = sin(q[1]);
     const T t2 = cos(q[2]);
@@ -294,9 +304,9 @@ inline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) n
 
 /// Gravity vector G(q) = dU/dq [nq].
 template <class T>
-inline void gravity(const Params<T>& p, const T* q, T* G) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline void gravity(const Params<T>& p, const T* q, T* G) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(q[0]);
     const T t1 = T(1.0) - t0;
     const T t2 = t0 + t1;
@@ -336,9 +346,9 @@ inline void gravity(const Params<T>& p, const T* q, T* G) noexcept {
 
 /// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).
 template <class T>
-inline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(q[0]);
     const T t1 = T(1.0) - t0;
     const T t2 = t0 + t1;
@@ -535,9 +545,9 @@ inline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const 
 
 /// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq (RNEA).
 template <class T>
-inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(q[0]);
     const T t1 = T(1.0) - t0;
     const T t2 = t0 + t1;
@@ -698,9 +708,9 @@ inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const 
 
 /// Kinetic energy K(q, dq) [J].
 template <class T>
-inline T kinetic_energy(const Params<T>& p, const T* q, const T* dq) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline T kinetic_energy(const Params<T>& p, const T* q, const T* dq) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(q[1]);
     const T t1 = sin(q[1]);
     const T t2 = cos(q[2]);
@@ -761,9 +771,9 @@ inline T kinetic_energy(const Params<T>& p, const T* q, const T* dq) noexcept {
 
 /// Potential energy U(q) [J].
 template <class T>
-inline T potential_energy(const Params<T>& p, const T* q) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline T potential_energy(const Params<T>& p, const T* q) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(q[0]);
     const T t1 = T(1.0) - t0;
     const T t2 = t0 + t1;
@@ -790,7 +800,7 @@ inline T potential_energy(const Params<T>& p, const T* q) noexcept {
 
 /// State derivative dx = f(x, u) [nx] for x = [q; dq].
 template <class T>
-inline void rhs(const Params<T>& p, const T* x, const T* u, T* dx) noexcept {
+DERIVE_HOST_DEVICE inline void rhs(const Params<T>& p, const T* x, const T* u, T* dx) noexcept {
     for (int i = 0; i < nq; ++i) dx[i] = x[nq + i];
     forward_dynamics(p, x, x + nq, u, dx + nq);
 }
@@ -798,9 +808,9 @@ inline void rhs(const Params<T>& p, const T* x, const T* u, T* dx) noexcept {
 /// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major
 /// (exact: forward-mode derivatives of the RNEA at the solved ddq, one LtDL solve a column).
 template <class T>
-inline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B) noexcept {
-    using std::cos;
+DERIVE_HOST_DEVICE inline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B) noexcept {
     using std::sin;
+    using std::cos;
     const T t0 = cos(x[0]);
     const T t1 = T(1.0) - t0;
     const T t2 = t0 + t1;

@@ -1,20 +1,14 @@
-// Assembles the generated header from CSE'd statement blocks, one function at a time.
+// Builds the language-neutral functions of a model (CSE'd Lagrangian blocks or recursive programs), then emits them.
 #include "codegen.hpp"
 
-#include <cctype>
 #include <map>
 #include <set>
-#include <sstream>
+#include <stdexcept>
 
 #include "cse.hpp"
+#include "emitters.hpp"
 #include "model.hpp"
-#include "printer.hpp"
-#include "program_codegen.hpp"
 #include "recursive_dynamics.hpp"
-
-#ifndef DERIVE_VERSION
-#define DERIVE_VERSION "0.0.0"
-#endif
 
 namespace derive {
 namespace {
@@ -23,31 +17,41 @@ using GiNaC::ex;
 using GiNaC::matrix;
 using GiNaC::symbol;
 
-/// An output of a block: "M[3] = ..." or a local "const T m_0_1 = ...".
-struct Target {
-    std::string lvalue;
-    ex value;
-};
+/// A target of a block: a store into an output array or a local.
+using Target = CodeStatement;
 
-/// Model symbols renamed to what the generated code reads: q[i], dq[i], p.name, u[k].
+/// Model symbols renamed for the Lagrangian bodies: symbols named as the generated code reads
+/// them (q[i], dq[i], p.name, u[k]; x[i], x[nq + i] for the state vector), so that the stable
+/// order of operands, and with it the CSE numbering, follows the arrays. Each renamed symbol
+/// has its input slot: the emitters print slots, never these names.
 class CodeNames {
 public:
     CodeNames(const Model& model, bool state_vector) {
         const std::size_t n = model.nq();
+        auto slot = [&](const ex& s, const std::string& argument, std::size_t index) {
+            symbol renamed(argument + "[" + std::to_string(index) + "]");
+            map_[s] = renamed;
+            slots_[renamed] = InputSlot{argument, static_cast<unsigned>(index), ""};
+        };
         for (std::size_t i = 0; i < n; ++i) {
             const auto& c = model.coordinates[i];
-            std::string k = std::to_string(i);
-            map_[c.q] = symbol(state_vector ? "x[" + k + "]" : "q[" + k + "]");
-            map_[c.dq] = symbol(state_vector ? "x[" + std::to_string(n + i) + "]" : "dq[" + k + "]");
-            map_[c.ddq] = symbol("ddq[" + k + "]");
+            slot(c.q, state_vector ? "x" : "q", i);
+            slot(c.dq, state_vector ? "x" : "dq", state_vector ? n + i : i);
+            slot(c.ddq, "ddq", i);
         }
-        for (const auto& p : model.parameters) map_[p.symbol] = symbol("p." + p.name);
-        for (std::size_t k = 0; k < model.inputs.size(); ++k) map_[model.inputs[k].symbol] = symbol("u[" + std::to_string(k) + "]");
+        for (const auto& p : model.parameters) {
+            symbol renamed("p." + p.name);
+            map_[p.symbol] = renamed;
+            slots_[renamed] = InputSlot{"p", 0, p.name};
+        }
+        for (std::size_t k = 0; k < model.inputs.size(); ++k) slot(model.inputs[k].symbol, "u", k);
     }
     ex operator()(const ex& e) const { return e.subs(map_); }
+    const InputSlots& slots() const { return slots_; }
 
 private:
     GiNaC::exmap map_;
+    InputSlots slots_;
 };
 
 OpCount program_ops(const Program& program) {
@@ -55,29 +59,6 @@ OpCount program_ops(const Program& program) {
     for (const auto& st : program.statements()) ops += count_operations(st.value);
     for (const auto& o : program.outputs()) ops += count_operations(o.value);
     return ops;
-}
-
-// Text from the model file as comment lines: a newline cannot end the comment, and a
-// trailing backslash cannot continue it onto the next line.
-std::string comment_lines(const std::string& text) {
-    std::string out, line;
-    auto flush = [&]() {
-        while (!line.empty() && (line.back() == '\\' || line.back() == ' ' || line.back() == '\r')) line.pop_back();
-        out += "// " + line + "\n";
-        line.clear();
-    };
-    for (char c : text) {
-        if (c == '\n') flush();
-        else line += c;
-    }
-    flush();
-    return out;
-}
-
-std::string cpp(const ex& e) {
-    PrintStyle style;
-    style.syntax = Syntax::cpp;
-    return print_expression(e, style);
 }
 
 /// A function body under construction, with the operation counts of what it emits.
@@ -98,9 +79,9 @@ public:
         std::set<ex, GiNaC::ex_is_less> defined_late;
         for (const auto& s : middle) defined_late.insert(s.first);
         if (!cse_) {
-            for (std::size_t i = 0; i < early.size(); ++i) assign(early[i].lvalue, values[i]);
+            for (std::size_t i = 0; i < early.size(); ++i) assign(early[i], values[i]);
             plain(middle);
-            for (std::size_t i = 0; i < late.size(); ++i) assign(late[i].lvalue, values[early.size() + i]);
+            for (std::size_t i = 0; i < late.size(); ++i) assign(late[i], values[early.size() + i]);
             return;
         }
         CseResult r = eliminate_common_subexpressions(values, "t" + std::to_string(blocks_++) + "_");
@@ -116,12 +97,12 @@ public:
                 defined_late.insert(a.name);
                 continue;
             }
-            assign("const T " + a.name.get_name(), a.value);
+            assign(Target::local(a.name, 0), a.value);
         }
-        for (std::size_t i = 0; i < early.size(); ++i) assign(early[i].lvalue, r.outputs[i]);
+        for (std::size_t i = 0; i < early.size(); ++i) assign(early[i], r.outputs[i]);
         plain(middle);
-        for (const auto& a : late_temps) assign("const T " + a.name.get_name(), a.value);
-        for (std::size_t i = 0; i < late.size(); ++i) assign(late[i].lvalue, r.outputs[early.size() + i]);
+        for (const auto& a : late_temps) assign(Target::local(a.name, 0), a.value);
+        for (std::size_t i = 0; i < late.size(); ++i) assign(late[i], r.outputs[early.size() + i]);
     }
 
     /// Straight-line statements that need no CSE (solves over already computed locals); they
@@ -129,61 +110,73 @@ public:
     void plain(const std::vector<Statement>& statements) {
         for (const auto& s : statements) {
             before_ += count_operations(s.second);
-            assign("const T " + s.first.get_name(), s.second);
+            assign(Target::local(s.first, 0), s.second);
         }
     }
 
-    void line(const std::string& text) { lines_.push_back(text); }
+    /// A statement outside the counted blocks (fills, copies of solved values).
+    void add(const CodeStatement& s) { statements_.push_back(s); }
     const OpCount& before() const { return before_; }
     const OpCount& after() const { return after_; }
-
-    std::string text() const {
-        std::string out;
-        for (const auto& l : lines_) out += "    " + l + "\n";
-        return out;
-    }
+    std::vector<CodeStatement>& statements() { return statements_; }
 
 private:
-    void assign(const std::string& lvalue, const ex& value) {
+    void assign(Target target, const ex& value) {
         after_ += count_operations(value);
-        line(lvalue + " = " + cpp(value) + ";");
+        target.value = value;
+        statements_.push_back(std::move(target));
     }
 
     bool cse_;
     int blocks_ = 0;
-    std::vector<std::string> lines_;
+    std::vector<CodeStatement> statements_;
     OpCount before_, after_;
 };
 
-/// Collects the functions of the header and their statistics.
-class HeaderWriter {
-public:
-    HeaderWriter(const Model& model, const Mechanics* mech, const GenerateOptions& options)
-        : model_(model), mech_(mech ? *mech : no_mechanics()), recursive_(!mech), options_(options),
-          n_(static_cast<unsigned>(model.nq())), ns_(options.name_space.empty() ? model.name : options.name_space) {}
+/// Arguments of a function: "p" is the parameter struct, the others arrays of the scalar type.
+std::vector<Argument> arguments(std::initializer_list<const char*> inputs, std::initializer_list<const char*> outputs) {
+    std::vector<Argument> a;
+    for (const char* name : inputs) a.push_back({std::string(name) == "p" ? Argument::Kind::parameters : Argument::Kind::input, name});
+    for (const char* name : outputs) a.push_back({Argument::Kind::output, name});
+    return a;
+}
 
-    GeneratedHeader write() {
-        GeneratedHeader h;
-        h.file_name = ns_ + ".hpp";
-        std::ostringstream out;
-        preamble(out);
+/// Builds the language-neutral functions of a model, with their statistics.
+class CodeBuilder {
+public:
+    CodeBuilder(const Model& model, const Mechanics* mech, const GenerateOptions& options)
+        : model_(model), mech_(mech ? *mech : no_mechanics()), recursive_(!mech), options_(options),
+          n_(static_cast<unsigned>(model.nq())) {
+        code_.model = &model;
+        code_.source_name = options.source_name;
+        code_.name = options.name_space.empty() ? model.name : options.name_space;
+        if (recursive_) code_.formulation_note = "Formulation: recursive (CRBA for M, RNEA for the bias and inverse dynamics, LtDL solves).";
+    }
+
+    GeneratedHeader build() {
         if (recursive_) {
-            write_recursive(out);
-            out << "}  // namespace " << ns_ << "\n";
-            h.text = out.str();
-            h.stats = stats_;
-            return h;
+            recursive();
+        } else {
+            mass_matrix();
+            coriolis_matrix();
+            gravity();
+            forward_dynamics();
+            inverse_dynamics();
+            energies();
+            rhs();
+            rhs_jacobian();
         }
-        mass_matrix(out);
-        coriolis_matrix(out);
-        gravity(out);
-        forward_dynamics(out);
-        inverse_dynamics(out);
-        energies(out);
-        rhs(out);
-        rhs_jacobian(out);
-        out << "}  // namespace " << ns_ << "\n";
-        h.text = out.str();
+        GeneratedHeader h;
+        if (options_.language == Language::c) {
+            CFiles files = emit_c(code_);
+            h.file_name = code_.name + ".h";
+            h.text = files.header;
+            h.source_file_name = code_.name + ".c";
+            h.source_text = files.source;
+        } else {
+            h.file_name = code_.name + ".hpp";
+            h.text = emit_cpp(code_);
+        }
         h.stats = stats_;
         return h;
     }
@@ -194,47 +187,60 @@ private:
         return none;
     }
 
-    // Inputs of a function: coordinates as q[i], dq[i], ddq[i] (or x[i], x[nq + i] for the
-    // state vector), parameters as p.name, inputs as u[k].
+    /// A function into the file, its counts into the statistics (helpers' counts are kept
+    /// apart: --stats reports the functions built from them).
+    void add(FunctionCode f, const OpCount& before, const OpCount& after) {
+        f.helper = adding_helpers_;
+        if (f.helper) helper_ops_[f.name] = after;
+        else stats_.push_back({f.name, before, after});
+        code_.functions.push_back(std::move(f));
+    }
+
+    static FunctionCode function(const std::string& name, const std::string& doc, std::vector<Argument> args, bool scalar = false) {
+        FunctionCode f;
+        f.name = name;
+        f.doc = doc;
+        f.arguments = std::move(args);
+        f.returns_scalar = scalar;
+        return f;
+    }
+
+    /// A function written as loops in the shared notation (see expand_loops).
+    void add_loops(FunctionCode f, std::vector<std::string> lines, const OpCount& ops) {
+        f.loops = std::move(lines);
+        add(std::move(f), ops, ops);
+    }
+
+    // Inputs of a recursive program: coordinates as q[i], dq[i], ddq[i] (or x[i], x[nq + i]
+    // for the state vector), parameters as members of p, inputs as u[k], tangent directions
+    // as sq[i], sdq[i].
     InputSlots input_slots(bool state_vector) const {
         InputSlots s;
         for (unsigned i = 0; i < n_; ++i) {
             const auto& c = model_.coordinates[i];
-            std::string k = std::to_string(i);
-            s[c.q] = state_vector ? InputSlot{"x[" + k + "]", "x"} : InputSlot{"q[" + k + "]", "q"};
-            s[c.dq] = state_vector ? InputSlot{"x[" + std::to_string(n_ + i) + "]", "x"} : InputSlot{"dq[" + k + "]", "dq"};
-            s[c.ddq] = InputSlot{"ddq[" + k + "]", "ddq"};
+            s[c.q] = state_vector ? InputSlot{"x", i, ""} : InputSlot{"q", i, ""};
+            s[c.dq] = state_vector ? InputSlot{"x", n_ + i, ""} : InputSlot{"dq", i, ""};
+            s[c.ddq] = InputSlot{"ddq", i, ""};
         }
-        for (const auto& p : model_.parameters) s[p.symbol] = InputSlot{"p." + p.name, "p"};
-        for (std::size_t k = 0; k < model_.inputs.size(); ++k) s[model_.inputs[k].symbol] = InputSlot{"u[" + std::to_string(k) + "]", "u"};
+        for (const auto& p : model_.parameters) s[p.symbol] = InputSlot{"p", 0, p.name};
+        for (std::size_t k = 0; k < model_.inputs.size(); ++k) s[model_.inputs[k].symbol] = InputSlot{"u", static_cast<unsigned>(k), ""};
         std::vector<GiNaC::symbol> d = direction_symbols(model_);
         for (unsigned i = 0; i < n_; ++i) {
-            s[d[i]] = InputSlot{"sq[" + std::to_string(i) + "]", "sq"};
-            s[d[n_ + i]] = InputSlot{"sdq[" + std::to_string(i) + "]", "sdq"};
+            s[d[i]] = InputSlot{"sq", i, ""};
+            s[d[n_ + i]] = InputSlot{"sdq", i, ""};
         }
         return s;
     }
 
-    void from_program(std::ostringstream& out, DynamicsFunction f, const std::string& signature, const std::string& doc,
-                      const std::vector<std::string>& params, bool state_vector = false) {
-        emit_program(out, recursive_program(model_, f), signature, doc, params, state_vector);
+    void from_program(FunctionCode f, DynamicsFunction which, bool state_vector = false) {
+        add_program(std::move(f), recursive_program(model_, which), state_vector);
     }
 
-    void emit_program(std::ostringstream& out, const Program& program, const std::string& signature, const std::string& doc,
-                      const std::vector<std::string>& params, bool state_vector = false) {
-        auto lvalue = [](const ProgramOutput& o) {
-            return o.array == "energy" ? std::string("const T energy") : o.array + "[" + std::to_string(o.index) + "]";
-        };
-        EmittedProgram e = emit_cpp_program(program, input_slots(state_vector), lvalue);
-        out << doc << "template <class T>\ninline " << signature << " noexcept {\n";
-        for (const auto& fn : e.functions) out << "    using std::" << fn << ";\n";
-        for (const auto& p : params)
-            if (!e.arguments_read.count(p)) out << "    static_cast<void>(" << p << ");\n";
-        for (const auto& l : e.lines) out << "    " << l << "\n";
-        if (!program.outputs().empty() && program.outputs().front().array == "energy") out << "    return energy;\n";
-        out << "}\n\n";
-        std::string name = signature.substr(signature.find(' ') + 1);
-        stats_.push_back({name.substr(0, name.find('(')), e.ops, e.ops});
+    void add_program(FunctionCode f, const Program& program, bool state_vector = false) {
+        f.inputs = input_slots(state_vector);
+        append_program(f, program);
+        OpCount ops = program_ops(program);
+        add(std::move(f), ops, ops);
     }
 
     // Above this many coordinates (8), forward dynamics, C and the Jacobian are emitted as loops
@@ -246,213 +252,197 @@ private:
     // unrolled it runs 2× faster than the loops at nq = 12 (bench/bench_scaling.py).
     static constexpr unsigned forward_unrolled_limit = 16;
 
-    void write_recursive(std::ostringstream& out) {
+    void recursive() {
         using F = DynamicsFunction;
         const bool loops = n_ > unrolled_limit;
-        if (loops) write_loop_helpers(out);
-        from_program(out, F::mass_matrix, "void mass_matrix(const Params<T>& p, const T* q, T* M)",
-                     "/// Mass matrix M(q) [nq × nq], symmetric positive definite (composite-rigid-body algorithm).\n", {"p", "q"});
+        if (loops) loop_helpers();
+        from_program(function("mass_matrix", "/// Mass matrix M(q) [nq × nq], symmetric positive definite (composite-rigid-body algorithm).\n",
+                              arguments({"p", "q"}, {"M"})),
+                     F::mass_matrix);
+        const std::string coriolis_doc = "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n";
         if (loops) {
-            out << "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n"
-                   "/// C = (dM/dt + V - V^T) / 2 with V = d(M dq)/dq; column j of dM/dt is d(M e_j)/dq dq.\n"
-                   "template <class T>\ninline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) noexcept {\n"
-                   "    T Mdot[nq * nq], V[nq * nq], e[nq], column[nq];\n"
-                   "    for (int j = 0; j < nq; ++j) {\n"
-                   "        for (int i = 0; i < nq; ++i) e[i] = T(i == j ? 1 : 0);\n"
-                   "        detail::momentum_tangent(p, q, e, dq, column);\n"
-                   "        for (int k = 0; k < nq; ++k) Mdot[k + j * nq] = column[k];\n"
-                   "        detail::momentum_tangent(p, q, dq, e, column);\n"
-                   "        for (int k = 0; k < nq; ++k) V[k + j * nq] = column[k];\n"
-                   "    }\n"
-                   "    for (int j = 0; j < nq; ++j)\n"
-                   "        for (int k = 0; k < nq; ++k) C[k + j * nq] = T(0.5) * (Mdot[k + j * nq] + V[k + j * nq] - V[j + k * nq]);\n"
-                   "}\n\n";
-            OpCount c = helper_ops_["momentum_tangent"];
             OpCount total;
-            for (unsigned j = 0; j < 2 * n_; ++j) total += c;
+            for (unsigned j = 0; j < 2 * n_; ++j) total += helper_ops_["momentum_tangent"];
             total.additions += 2 * n_ * n_;
             total.multiplications += n_ * n_;
-            stats_.push_back({"coriolis_matrix", total, total});
+            add_loops(function("coriolis_matrix",
+                               coriolis_doc + "/// C = (dM/dt + V - V^T) / 2 with V = d(M dq)/dq; column j of dM/dt is d(M e_j)/dq dq.\n",
+                               arguments({"p", "q", "dq"}, {"C"})),
+                      {"$T Mdot[nq * nq], V[nq * nq], e[nq], column[nq];",
+                       "for (int j = 0; j < nq; ++j) {",
+                       "    for (int i = 0; i < nq; ++i) e[i] = $T(i == j ? 1 : 0);",
+                       "    $detail::momentum_tangent(p, q, e, dq, column);",
+                       "    for (int k = 0; k < nq; ++k) Mdot[k + j * nq] = column[k];",
+                       "    $detail::momentum_tangent(p, q, dq, e, column);",
+                       "    for (int k = 0; k < nq; ++k) V[k + j * nq] = column[k];",
+                       "}",
+                       "for (int j = 0; j < nq; ++j)",
+                       "    for (int k = 0; k < nq; ++k) C[k + j * nq] = $T(0.5) * (Mdot[k + j * nq] + V[k + j * nq] - V[j + k * nq]);"},
+                      total);
         } else {
-            from_program(out, F::coriolis_matrix, "void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C)",
-                         "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n",
-                         {"p", "q", "dq"});
+            from_program(function("coriolis_matrix", coriolis_doc, arguments({"p", "q", "dq"}, {"C"})), F::coriolis_matrix);
         }
-        from_program(out, F::gravity, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n",
-                     {"p", "q"});
+        from_program(function("gravity", "/// Gravity vector G(q) = dU/dq [nq].\n", arguments({"p", "q"}, {"G"})), F::gravity);
         // Forward dynamics: whichever of the articulated-body algorithm and CRBA + RNEA + LtDL
         // (unrolled, or its loops for large trees) has fewer operations for this model.
         const Program aba = recursive_program(model_, F::forward_dynamics_aba);
         const Program crba = n_ > forward_unrolled_limit ? Program() : recursive_program(model_, F::forward_dynamics);
         const long aba_ops = program_ops(aba).total();
         const long crba_ops = n_ > forward_unrolled_limit ? forward_ops_.total() : program_ops(crba).total();
+        const std::string forward_doc = "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q)";
+        const std::vector<Argument> forward_args = arguments({"p", "q", "dq", "u"}, {"ddq"});
         if (aba_ops < crba_ops) {
-            emit_program(out, aba, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
-                         "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (articulated-body algorithm).\n",
-                         {"p", "q", "dq", "u"});
+            add_program(function("forward_dynamics", forward_doc + " (articulated-body algorithm).\n", forward_args), aba);
         } else if (n_ > forward_unrolled_limit) {
-            out << "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n"
-                   "template <class T>\ninline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {\n"
-                   "    T M[nq * nq], L[nq * nq], inv_d[nq];\n"
-                   "    detail::mass_and_bias(p, q, dq, M, ddq);\n"
-                   "    for (int i = 0; i < nq; ++i) ddq[i] = -ddq[i];\n"
-                   "    for (int j = 0; j < nu; ++j) ddq[detail::input_coordinate[j]] = ddq[detail::input_coordinate[j]] + u[j];\n"
-                   "    detail::ltdl_factor(M, L, inv_d);\n"
-                   "    detail::ltdl_solve(L, inv_d, ddq);\n"
-                   "}\n\n";
-            stats_.push_back({"forward_dynamics", forward_ops_, forward_ops_});
+            add_loops(function("forward_dynamics", forward_doc + " (CRBA, RNEA, LtDL along the tree).\n", forward_args),
+                      {"$T M[nq * nq], L[nq * nq], inv_d[nq];", "$detail::mass_and_bias(p, q, dq, M, ddq);", solved_bias_lines[0],
+                       solved_bias_lines[1], "$detail::ltdl_factor(M, L, inv_d);", "$detail::ltdl_solve(L, inv_d, ddq);"},
+                      forward_ops_);
         } else {
-            emit_program(out, crba, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
-                         "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q) (CRBA, RNEA, LtDL along the tree).\n",
-                         {"p", "q", "dq", "u"});
+            add_program(function("forward_dynamics", forward_doc + " (CRBA, RNEA, LtDL along the tree).\n", forward_args), crba);
         }
-        from_program(out, F::inverse_dynamics, "void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q)",
-                     "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq (RNEA).\n",
-                     {"p", "q", "dq", "ddq"});
-        from_program(out, F::kinetic_energy, "T kinetic_energy(const Params<T>& p, const T* q, const T* dq)",
-                     "/// Kinetic energy K(q, dq) [J].\n", {"p", "q", "dq"});
-        from_program(out, F::potential_energy, "T potential_energy(const Params<T>& p, const T* q)", "/// Potential energy U(q) [J].\n",
-                     {"p", "q"});
-        rhs(out);
+        from_program(function("inverse_dynamics", "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq (RNEA).\n",
+                              arguments({"p", "q", "dq", "ddq"}, {"Q"})),
+                     F::inverse_dynamics);
+        from_program(function("kinetic_energy", "/// Kinetic energy K(q, dq) [J].\n", arguments({"p", "q", "dq"}, {}), true), F::kinetic_energy);
+        from_program(function("potential_energy", "/// Potential energy U(q) [J].\n", arguments({"p", "q"}, {}), true), F::potential_energy);
+        rhs();
+        const std::string jacobian_doc = "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major\n";
+        const std::vector<Argument> jacobian_args = arguments({"p", "x", "u"}, {"A", "B"});
         if (loops) {
-            out << "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major\n"
-                   "/// (exact: d ddq/dx = -M^-1 d RNEA/dx at the solved ddq, one directional derivative and one LtDL solve a column).\n"
-                   "template <class T>\ninline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B) noexcept {\n"
-                   "    T ddq[nq], M[nq * nq], L[nq * nq], inv_d[nq], sq[nq], sdq[nq], col[nq];\n"
-                   "    detail::mass_and_bias(p, x, x + nq, M, ddq);\n"
-                   "    for (int i = 0; i < nq; ++i) ddq[i] = -ddq[i];\n"
-                   "    for (int j = 0; j < nu; ++j) ddq[detail::input_coordinate[j]] = ddq[detail::input_coordinate[j]] + u[j];\n"
-                   "    detail::ltdl_factor(M, L, inv_d);\n"
-                   "    detail::ltdl_solve(L, inv_d, ddq);\n"
-                   "    for (int i = 0; i < nx * nx; ++i) A[i] = T(0);\n"
-                   "    for (int i = 0; i < nx * nu; ++i) B[i] = T(0);\n"
-                   "    for (int i = 0; i < nq; ++i) A[i + (nq + i) * nx] = T(1);\n"
-                   "    for (int k = 0; k < nx; ++k) {\n"
-                   "        for (int i = 0; i < nq; ++i) {\n"
-                   "            sq[i] = T(i == k ? 1 : 0);\n"
-                   "            sdq[i] = T(i + nq == k ? 1 : 0);\n"
-                   "        }\n"
-                   "        detail::inverse_dynamics_tangent(p, x, x + nq, ddq, sq, sdq, col);\n"
-                   "        for (int i = 0; i < nq; ++i) col[i] = -col[i];\n"
-                   "        detail::ltdl_solve(L, inv_d, col);\n"
-                   "        for (int i = 0; i < nq; ++i) A[nq + i + k * nx] = col[i];\n"
-                   "    }\n"
-                   "    for (int j = 0; j < nu; ++j) {\n"
-                   "        for (int i = 0; i < nq; ++i) col[i] = T(i == detail::input_coordinate[j] ? 1 : 0);\n"
-                   "        detail::ltdl_solve(L, inv_d, col);\n"
-                   "        for (int i = 0; i < nq; ++i) B[nq + i + j * nx] = col[i];\n"
-                   "    }\n"
-                   "}\n\n";
             OpCount total = forward_ops_;
             for (unsigned k = 0; k < 2 * n_; ++k) {
                 total += helper_ops_["inverse_dynamics_tangent"];
                 total += solve_ops_;
             }
             for (unsigned j = 0; j < model_.nu(); ++j) total += solve_ops_;
-            stats_.push_back({"rhs_jacobian", total, total});
+            add_loops(function("rhs_jacobian",
+                               jacobian_doc + "/// (exact: d ddq/dx = -M^-1 d RNEA/dx at the solved ddq, one directional derivative and one LtDL "
+                                              "solve a column).\n",
+                               jacobian_args),
+                      {"$T ddq[nq], M[nq * nq], L[nq * nq], inv_d[nq], sq[nq], sdq[nq], col[nq];",
+                       "$detail::mass_and_bias(p, x, x + nq, M, ddq);",
+                       solved_bias_lines[0],
+                       solved_bias_lines[1],
+                       "$detail::ltdl_factor(M, L, inv_d);",
+                       "$detail::ltdl_solve(L, inv_d, ddq);",
+                       "for (int i = 0; i < nx * nx; ++i) A[i] = $T(0);",
+                       "for (int i = 0; i < nx * nu; ++i) B[i] = $T(0);",
+                       "for (int i = 0; i < nq; ++i) A[i + (nq + i) * nx] = $T(1);",
+                       "for (int k = 0; k < nx; ++k) {",
+                       "    for (int i = 0; i < nq; ++i) {",
+                       "        sq[i] = $T(i == k ? 1 : 0);",
+                       "        sdq[i] = $T(i + nq == k ? 1 : 0);",
+                       "    }",
+                       "    $detail::inverse_dynamics_tangent(p, x, x + nq, ddq, sq, sdq, col);",
+                       "    for (int i = 0; i < nq; ++i) col[i] = -col[i];",
+                       "    $detail::ltdl_solve(L, inv_d, col);",
+                       "    for (int i = 0; i < nq; ++i) A[nq + i + k * nx] = col[i];",
+                       "}",
+                       "for (int j = 0; j < nu; ++j) {",
+                       "    for (int i = 0; i < nq; ++i) col[i] = $T(i == $detail::input_coordinate[j] ? 1 : 0);",
+                       "    $detail::ltdl_solve(L, inv_d, col);",
+                       "    for (int i = 0; i < nq; ++i) B[nq + i + j * nx] = col[i];",
+                       "}"},
+                      total);
         } else {
-            from_program(out, F::rhs_jacobian, "void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)",
-                         "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major\n"
-                         "/// (exact: forward-mode derivatives of the RNEA at the solved ddq, one LtDL solve a column).\n",
-                         model_.nu() == 0 ? std::vector<std::string>{"p", "x", "u", "B"} : std::vector<std::string>{"p", "x", "u"}, true);
+            FunctionCode f = function("rhs_jacobian",
+                                      jacobian_doc + "/// (exact: forward-mode derivatives of the RNEA at the solved ddq, one LtDL solve a column).\n",
+                                      jacobian_args);
+            from_program(std::move(f), F::rhs_jacobian, true);
         }
     }
 
-    // LtDL along a general tree: the walks follow tree_parent, so branches cost nothing.
-    static void write_tree_solvers(std::ostringstream& out) {
-        out << "/// M = L^T D L along the tree (Featherstone's LTDL: leaves first, so branches make no fill-in):\n"
+    // ddq = Q(u) - h, with h from mass_and_bias already in ddq.
+    static constexpr const char* solved_bias_lines[2] = {
+        "for (int i = 0; i < nq; ++i) ddq[i] = -ddq[i];",
+        "for (int j = 0; j < nu; ++j) ddq[$detail::input_coordinate[j]] = ddq[$detail::input_coordinate[j]] + u[j];"};
 
-               "/// L[k + nq*i] for each ancestor position i of position k, and 1/D.\n"
-               "template <class T>\ninline void ltdl_factor(const T* M, T* L, T* inv_d) noexcept {\n"
-               "    for (int k = 0; k < nq; ++k)\n"
-               "        for (int i = 0; i < nq; ++i) L[k + nq * i] = M[tree_order[k] + nq * tree_order[i]];\n"
-               "    for (int k = nq - 1; k >= 0; --k) {\n"
-               "        inv_d[k] = T(1) / L[k + nq * k];\n"
-               "        for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) {\n"
-               "            const T a = L[k + nq * i] * inv_d[k];\n"
-               "            for (int j = i; j >= 0; j = tree_parent[j]) L[i + nq * j] = L[i + nq * j] - a * L[k + nq * j];\n"
-               "            L[k + nq * i] = a;\n"
-               "        }\n"
-               "    }\n"
-               "}\n\n"
-               "/// b = M^-1 b in place, from ltdl_factor's L and 1/D.\n"
-               "template <class T>\ninline void ltdl_solve(const T* L, const T* inv_d, T* b) noexcept {\n"
-               "    T y[nq];\n"
-               "    for (int k = 0; k < nq; ++k) y[k] = b[tree_order[k]];\n"
-               "    for (int k = nq - 1; k >= 0; --k)\n"
-               "        for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) y[i] = y[i] - L[k + nq * i] * y[k];\n"
-               "    for (int k = 0; k < nq; ++k) y[k] = y[k] * inv_d[k];\n"
-               "    for (int k = 0; k < nq; ++k)\n"
-               "        for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) y[k] = y[k] - L[k + nq * i] * y[i];\n"
-               "    for (int k = 0; k < nq; ++k) b[tree_order[k]] = y[k];\n"
-               "}\n\n";
+    // LtDL along a general tree: the walks follow tree_parent, so branches cost nothing.
+    void tree_solvers() {
+        add_loops(function("ltdl_factor",
+                           "/// M = L^T D L along the tree (Featherstone's LTDL: leaves first, so branches make no fill-in):\n"
+                           "/// L[k + nq*i] for each ancestor position i of position k, and 1/D.\n",
+                           arguments({"M"}, {"L", "inv_d"})),
+                  {"for (int k = 0; k < nq; ++k)",
+                   "    for (int i = 0; i < nq; ++i) L[k + nq * i] = M[tree_order[k] + nq * tree_order[i]];",
+                   "for (int k = nq - 1; k >= 0; --k) {",
+                   "    inv_d[k] = $T(1) / L[k + nq * k];",
+                   "    for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) {",
+                   "        const $T a = L[k + nq * i] * inv_d[k];",
+                   "        for (int j = i; j >= 0; j = tree_parent[j]) L[i + nq * j] = L[i + nq * j] - a * L[k + nq * j];",
+                   "        L[k + nq * i] = a;",
+                   "    }",
+                   "}"},
+                  {});
+        add_loops(function("ltdl_solve", "/// b = M^-1 b in place, from ltdl_factor's L and 1/D.\n", arguments({"L", "inv_d"}, {"b"})),
+                  {"$T y[nq];",
+                   "for (int k = 0; k < nq; ++k) y[k] = b[tree_order[k]];",
+                   "for (int k = nq - 1; k >= 0; --k)",
+                   "    for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) y[i] = y[i] - L[k + nq * i] * y[k];",
+                   "for (int k = 0; k < nq; ++k) y[k] = y[k] * inv_d[k];",
+                   "for (int k = 0; k < nq; ++k)",
+                   "    for (int i = tree_parent[k]; i >= 0; i = tree_parent[i]) y[k] = y[k] - L[k + nq * i] * y[i];",
+                   "for (int k = 0; k < nq; ++k) b[tree_order[k]] = y[k];"},
+                  {});
     }
 
     // A chain (every coordinate the child of the one before): the same factorization as dense
     // loops with constant bounds, which the compiler unrolls and vectorizes.
-    static void write_chain_solvers(std::ostringstream& out) {
-        out << "/// M = L^T D L from the last coordinate up (a chain: every earlier coordinate is an ancestor):\n"
-               "/// L[k + nq*i] for i < k, and 1/D.\n"
-               "template <class T>\ninline void ltdl_factor(const T* M, T* L, T* inv_d) noexcept {\n"
-               "    for (int i = 0; i < nq * nq; ++i) L[i] = M[i];\n"
-               "    for (int k = nq - 1; k >= 0; --k) {\n"
-               "        inv_d[k] = T(1) / L[k + nq * k];\n"
-               "        for (int i = k - 1; i >= 0; --i) {\n"
-               "            const T a = L[k + nq * i] * inv_d[k];\n"
-               "            for (int j = 0; j <= i; ++j) L[i + nq * j] = L[i + nq * j] - a * L[k + nq * j];\n"
-               "            L[k + nq * i] = a;\n"
-               "        }\n"
-               "    }\n"
-               "}\n\n"
-               "/// b = M^-1 b in place, from ltdl_factor's L and 1/D.\n"
-               "template <class T>\ninline void ltdl_solve(const T* L, const T* inv_d, T* b) noexcept {\n"
-               "    for (int k = nq - 1; k >= 0; --k)\n"
-               "        for (int i = 0; i < k; ++i) b[i] = b[i] - L[k + nq * i] * b[k];\n"
-               "    for (int k = 0; k < nq; ++k) b[k] = b[k] * inv_d[k];\n"
-               "    for (int k = 0; k < nq; ++k)\n"
-               "        for (int i = 0; i < k; ++i) b[k] = b[k] - L[k + nq * i] * b[i];\n"
-               "}\n\n";
+    void chain_solvers() {
+        add_loops(function("ltdl_factor",
+                           "/// M = L^T D L from the last coordinate up (a chain: every earlier coordinate is an ancestor):\n"
+                           "/// L[k + nq*i] for i < k, and 1/D.\n",
+                           arguments({"M"}, {"L", "inv_d"})),
+                  {"for (int i = 0; i < nq * nq; ++i) L[i] = M[i];",
+                   "for (int k = nq - 1; k >= 0; --k) {",
+                   "    inv_d[k] = $T(1) / L[k + nq * k];",
+                   "    for (int i = k - 1; i >= 0; --i) {",
+                   "        const $T a = L[k + nq * i] * inv_d[k];",
+                   "        for (int j = 0; j <= i; ++j) L[i + nq * j] = L[i + nq * j] - a * L[k + nq * j];",
+                   "        L[k + nq * i] = a;",
+                   "    }",
+                   "}"},
+                  {});
+        add_loops(function("ltdl_solve", "/// b = M^-1 b in place, from ltdl_factor's L and 1/D.\n", arguments({"L", "inv_d"}, {"b"})),
+                  {"for (int k = nq - 1; k >= 0; --k)",
+                   "    for (int i = 0; i < k; ++i) b[i] = b[i] - L[k + nq * i] * b[k];",
+                   "for (int k = 0; k < nq; ++k) b[k] = b[k] * inv_d[k];",
+                   "for (int k = 0; k < nq; ++k)",
+                   "    for (int i = 0; i < k; ++i) b[k] = b[k] - L[k + nq * i] * b[i];"},
+                  {});
     }
 
-    // The pieces of the loop forms, in namespace detail. Their operation counts, times the
-    // calls a loop makes, are what --stats reports for the functions built from them.
-    void write_loop_helpers(std::ostringstream& out) {
+    // The pieces of the loop forms (helpers: C++ namespace detail, C static). Their operation
+    // counts, times the calls a loop makes, are what --stats reports for the functions built from them.
+    void loop_helpers() {
         using F = DynamicsFunction;
         CoordinateTree tree = coordinate_tree(model_);
-        auto list = [](const std::vector<int>& v) {
-            std::string s;
-            for (int x : v) s += std::to_string(x) + ", ";
-            return s;
-        };
         std::vector<int> input_coordinate;
         for (const auto& u : model_.inputs) input_coordinate.push_back(static_cast<int>(u.coordinate));
         input_coordinate.push_back(-1);
-        out << "namespace detail {\n\n"
-            << "/// Coordinates in tree order (parents first), the position of each one's nearest moving\n"
-               "/// ancestor (-1: none), and the coordinate each input acts on (then -1).\n"
-            << "constexpr int tree_order[nq] = {" << list(tree.order) << "};\n"
-            << "constexpr int tree_parent[nq] = {" << list(tree.parent) << "};\n"
-            << "constexpr int input_coordinate[nu + 1] = {" << list(input_coordinate) << "};\n\n";
+        code_.tables_doc = "/// Coordinates in tree order (parents first), the position of each one's nearest moving\n"
+                           "/// ancestor (-1: none), and the coordinate each input acts on (then -1).\n";
+        code_.tables = {{"tree_order", "nq", tree.order}, {"tree_parent", "nq", tree.parent}, {"input_coordinate", "nu + 1", input_coordinate}};
         bool chain = true;
         for (unsigned k = 0; k < n_; ++k) chain = chain && tree.order[k] == static_cast<int>(k) && tree.parent[k] == static_cast<int>(k) - 1;
+        adding_helpers_ = true;
         if (chain) {
-            write_chain_solvers(out);
+            chain_solvers();  // the dense loops need no tree tables
+            code_.tables[0].read = code_.tables[1].read = false;
         } else {
-            write_tree_solvers(out);
+            tree_solvers();
         }
-        std::size_t at = stats_.size();
-        from_program(out, F::mass_and_bias, "void mass_and_bias(const Params<T>& p, const T* q, const T* dq, T* M, T* h)",
-                     "/// M(q) [nq × nq] (CRBA) and h = C dq + G [nq] (RNEA), sharing one set of sin/cos.\n", {"p", "q", "dq"});
-        from_program(out, F::inverse_dynamics_tangent,
-                     "void inverse_dynamics_tangent(const Params<T>& p, const T* q, const T* dq, const T* ddq, const T* sq, const T* sdq, T* dtau)",
-                     "/// Directional derivative of inverse_dynamics along (sq, sdq), with ddq held.\n",
-                     {"p", "q", "dq", "ddq", "sq", "sdq"});
-        from_program(out, F::momentum_tangent, "void momentum_tangent(const Params<T>& p, const T* q, const T* dq, const T* sq, T* dp)",
-                     "/// Directional derivative along sq of the generalized momentum p = M(q) dq, with dq held.\n",
-                     {"p", "q", "dq", "sq"});
-        out << "}  // namespace detail\n\n";
-        for (std::size_t i = at; i < stats_.size(); ++i) helper_ops_[stats_[i].function] = stats_[i].after;
-        stats_.erase(stats_.begin() + static_cast<std::ptrdiff_t>(at), stats_.end());
+        from_program(function("mass_and_bias", "/// M(q) [nq × nq] (CRBA) and h = C dq + G [nq] (RNEA), sharing one set of sin/cos.\n",
+                              arguments({"p", "q", "dq"}, {"M", "h"})),
+                     F::mass_and_bias);
+        from_program(function("inverse_dynamics_tangent", "/// Directional derivative of inverse_dynamics along (sq, sdq), with ddq held.\n",
+                              arguments({"p", "q", "dq", "ddq", "sq", "sdq"}, {"dtau"})),
+                     F::inverse_dynamics_tangent);
+        from_program(function("momentum_tangent", "/// Directional derivative along sq of the generalized momentum p = M(q) dq, with dq held.\n",
+                              arguments({"p", "q", "dq", "sq"}, {"dp"})),
+                     F::momentum_tangent);
+        adding_helpers_ = false;
         long ancestors = 0;
         for (unsigned k = 0; k < n_; ++k)
             for (int i = tree.parent[k]; i >= 0; i = tree.parent[static_cast<unsigned>(i)]) ++ancestors;
@@ -475,190 +465,137 @@ private:
         forward_ops_.additions += static_cast<long>(model_.nu());
     }
 
-    // The b of M ddq = b: Q − (C q̇ + G). The linear-solve recipe's m_i_j symbols are matched
-    // by name with the locals emitted here.
-    std::vector<Target> mass_and_bias_targets(const CodeNames& names, bool with_bias = true) {
+    // The b of M ddq = b: Q − (C q̇ + G), as locals bound to the solve recipe's own symbols:
+    // m_i_j of the recipe, b_i of b_symbols.
+    std::vector<Target> mass_and_bias_targets(const CodeNames& names, const LinearSolveRecipe& solve, const std::vector<symbol>& b,
+                                              bool with_bias = true) {
         std::vector<Target> t;
         for (unsigned i = 0; i < n_; ++i)
-            for (unsigned j = i; j < n_; ++j)
-                t.push_back({"const T m_" + std::to_string(i) + "_" + std::to_string(j), names(mech_.M(i, j))});
+            for (unsigned j = i; j < n_; ++j) t.push_back(Target::local(solve.m(i, j), names(mech_.M(i, j))));
         if (with_bias)
-            for (unsigned i = 0; i < n_; ++i) t.push_back({"const T b_" + std::to_string(i), names(mech_.Q(i, 0) - mech_.h(i, 0))});
+            for (unsigned i = 0; i < n_; ++i) t.push_back(Target::local(b[i], names(mech_.Q(i, 0) - mech_.h(i, 0))));
         return t;
     }
 
-    std::vector<ex> b_symbols() const {
-        std::vector<ex> b;
+    std::vector<symbol> b_symbols() const {
+        std::vector<symbol> b;
         for (unsigned i = 0; i < n_; ++i) b.push_back(symbol("b_" + std::to_string(i)));
         return b;
     }
 
-    // True if the body reads the array or struct `name` (q[, p.): "dq[0]" does not read q.
-    static bool reads(const std::string& text, const std::string& name) {
-        const std::string access = name + (name == "p" ? "." : "[");
-        for (std::size_t at = text.find(access); at != std::string::npos; at = text.find(access, at + 1)) {
-            char before = at == 0 ? ' ' : text[at - 1];
-            if (!std::isalnum(static_cast<unsigned char>(before)) && before != '_' && before != '.') return true;
-        }
-        return false;
-    }
+    static std::vector<ex> as_ex(const std::vector<symbol>& v) { return std::vector<ex>(v.begin(), v.end()); }
 
-    void finish(std::ostringstream& out, const std::string& signature, const std::string& doc, Body& body,
-                const std::vector<std::string>& params) {
-        std::string text = body.text();
-        out << doc << "template <class T>\ninline " << signature << " noexcept {\n";
-        for (const char* f : {"sin", "cos", "tan", "sqrt", "pow", "exp", "log", "abs"})
-            if (text.find(std::string(f) + "(") != std::string::npos) out << "    using std::" << f << ";\n";
-        for (const auto& p : params)
-            if (!reads(text, p)) out << "    static_cast<void>(" << p << ");\n";
-        out << text << "}\n\n";
-        std::string name = signature.substr(signature.find(' ') + 1);
-        stats_.push_back({name.substr(0, name.find('(')), body.before(), body.after()});
-    }
-
-    void preamble(std::ostringstream& out) {
-        out << "// Generated by derive " << DERIVE_VERSION << " from " << options_.source_name << ". DO NOT EDIT.\n";
-        out << "// SPDX-License-Identifier: MIT. This generated code may be used, changed and sold in any product, "
-               "closed ones included (derive's GPL does not extend to it).\n";
-        out << "// Model " << model_.name << ", content hash " << content_hash(model_.canonical_text()) << ".\n";
-        if (!model_.description.empty()) out << comment_lines(model_.description);
-        if (recursive_) out << "// Formulation: recursive (CRBA for M, RNEA for the bias and inverse dynamics, LtDL solves).\n";
-        out << "//\n// Array layouts; every matrix is column-major (entry (i, j) at [i + j*rows]), so\n"
-               "// Eigen::Map<Eigen::Matrix<T, rows, cols>> reads it as is.\n";
-        out << "//   q, dq, ddq [nq]:";
-        for (unsigned i = 0; i < n_; ++i) out << " " << i << " " << model_.coordinates[i].name << (i + 1 < n_ ? "," : "");
-        out << "\n//   u [nu]:";
-        if (model_.inputs.empty()) out << " (none)";
-        for (std::size_t k = 0; k < model_.inputs.size(); ++k)
-            out << " " << k << " " << model_.inputs[k].name << " (on " << model_.coordinates[model_.inputs[k].coordinate].name << ")"
-                << (k + 1 < model_.inputs.size() ? "," : "");
-        out << "\n//   x [nx = 2 nq] = [q; dq], dx = [dq; ddq]\n//   parameters (members of Params):";
-        for (const auto& p : model_.parameters) out << " " << p.name;
-        out << "\n//   Units: SI, as the model file gives them.\n";
-        out << "#pragma once\n\n#include <cmath>\n\nnamespace " << ns_ << " {\n\n";
-        out << "constexpr int nq = " << n_ << ";\nconstexpr int nu = " << model_.nu() << ";\nconstexpr int nx = 2 * nq;\n"
-            << "constexpr int np = " << model_.parameters.size() << ";\n\n";
-        auto names = [&](const char* what, const std::vector<std::string>& list) {
-            out << "/// Names of the " << what << ", in array order, followed by nullptr.\n";
-            out << "constexpr const char* " << what << "_names[] = {";
-            for (const auto& s : list) out << "\"" << s << "\", ";
-            out << "nullptr};\n";
-        };
-        std::vector<std::string> coords, inputs, params;
-        for (const auto& c : model_.coordinates) coords.push_back(c.name);
-        for (const auto& u : model_.inputs) inputs.push_back(u.name);
-        for (const auto& p : model_.parameters) params.push_back(p.name);
-        names("coordinate", coords);
-        names("input", inputs);
-        names("parameter", params);
-        out << "\n/// The model's parameters; the defaults are the model file's values.\ntemplate <class T>\nstruct Params {\n";
-        for (const auto& p : model_.parameters) {
-            out << "    T " << p.name << " = T(" << double_literal(p.value) << ");  ///< [" << p.unit << "]";
-            if (!p.description.empty()) out << " " << p.description;
-            out << "\n";
-        }
-        out << "};\n\n/// Parameter number i (in parameter_names order), or nullptr.\ntemplate <class T>\n"
-               "inline T* parameter(Params<T>& p, int i) noexcept {\n    switch (i) {\n";
-        for (std::size_t i = 0; i < model_.parameters.size(); ++i)
-            out << "        case " << i << ": return &p." << model_.parameters[i].name << ";\n";
-        out << "        default: return nullptr;\n    }\n}\n\n";
+    /// A Lagrangian function from its body: the inputs are the renamed symbols of `names`.
+    void finish(FunctionCode f, Body& body, const CodeNames& names) {
+        f.inputs = names.slots();
+        f.statements = std::move(body.statements());
+        add(std::move(f), body.before(), body.after());
     }
 
     // One target per entry, written to array[i + j*rows]: column-major.
     static std::vector<Target> column_major_targets(const std::string& array, const matrix& m, const CodeNames& names) {
         std::vector<Target> t;
         for (unsigned j = 0; j < m.cols(); ++j)
-            for (unsigned i = 0; i < m.rows(); ++i)
-                t.push_back({array + "[" + std::to_string(i + j * m.rows()) + "]", names(m(i, j))});
+            for (unsigned i = 0; i < m.rows(); ++i) t.push_back(Target::store(array, i + j * m.rows(), names(m(i, j))));
         return t;
     }
 
-    void mass_matrix(std::ostringstream& out) {
+    void mass_matrix() {
+        CodeNames names(model_, false);
         Body body(options_.cse);
-        body.block(column_major_targets("M", mech_.M, CodeNames(model_, false)));
-        finish(out, "void mass_matrix(const Params<T>& p, const T* q, T* M)",
-               "/// Mass matrix M(q) [nq × nq], symmetric positive definite.\n", body, {"p", "q"});
+        body.block(column_major_targets("M", mech_.M, names));
+        finish(function("mass_matrix", "/// Mass matrix M(q) [nq × nq], symmetric positive definite.\n", arguments({"p", "q"}, {"M"})), body, names);
     }
 
-    void coriolis_matrix(std::ostringstream& out) {
+    void coriolis_matrix() {
+        CodeNames names(model_, false);
         Body body(options_.cse);
-        body.block(column_major_targets("C", mech_.C, CodeNames(model_, false)));
-        finish(out, "void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C)",
-               "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n", body,
-               {"p", "q", "dq"});
+        body.block(column_major_targets("C", mech_.C, names));
+        finish(function("coriolis_matrix", "/// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.\n",
+                        arguments({"p", "q", "dq"}, {"C"})),
+               body, names);
     }
 
-    void gravity(std::ostringstream& out) {
+    void gravity() {
+        CodeNames names(model_, false);
         Body body(options_.cse);
-        body.block(column_major_targets("G", mech_.G, CodeNames(model_, false)));
-        finish(out, "void gravity(const Params<T>& p, const T* q, T* G)", "/// Gravity vector G(q) = dU/dq [nq].\n", body, {"p", "q"});
+        body.block(column_major_targets("G", mech_.G, names));
+        finish(function("gravity", "/// Gravity vector G(q) = dU/dq [nq].\n", arguments({"p", "q"}, {"G"})), body, names);
     }
 
-    void forward_dynamics(std::ostringstream& out) {
+    void forward_dynamics() {
         CodeNames names(model_, false);
         Body body(options_.cse);
         LinearSolveRecipe solve(n_, options_.solve);
-        body.block(mass_and_bias_targets(names), solve.factor_and_solve_once(b_symbols(), "x"));
-        for (unsigned i = 0; i < n_; ++i) body.line("ddq[" + std::to_string(i) + "] = x_" + std::to_string(i) + ";");
-        finish(out, "void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq)",
-               "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q).\n", body, {"p", "q", "dq", "u"});
+        std::vector<symbol> b = b_symbols();
+        std::vector<Statement> x = solve.factor_and_solve_once(as_ex(b), "x");
+        body.block(mass_and_bias_targets(names, solve, b), x);
+        for (unsigned i = 0; i < n_; ++i) body.add(CodeStatement::store("ddq", i, solution(x, i)));
+        finish(function("forward_dynamics", "/// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q).\n",
+                        arguments({"p", "q", "dq", "u"}, {"ddq"})),
+               body, names);
     }
 
-    void inverse_dynamics(std::ostringstream& out) {
+    /// The symbol tag_i among a solve's statements (the LDLᵀ recipe defines them in backward order).
+    static symbol solution(const std::vector<Statement>& solve, unsigned i, const std::string& tag = "x") {
+        for (const auto& s : solve)
+            if (s.first.get_name() == tag + "_" + std::to_string(i)) return s.first;
+        throw std::logic_error("linear solve defines no " + tag + "_" + std::to_string(i));
+    }
+
+    void inverse_dynamics() {
         CodeNames names(model_, false);
         Body body(options_.cse);
         std::vector<Target> t;
         for (unsigned i = 0; i < n_; ++i) {
             ex Qi = mech_.h(i, 0);
             for (unsigned j = 0; j < n_; ++j) Qi += mech_.M(i, j) * model_.coordinates[j].ddq;
-            t.push_back({"Q[" + std::to_string(i) + "]", names(Qi)});
+            t.push_back(Target::store("Q", i, names(Qi)));
         }
         body.block(t);
-        finish(out, "void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q)",
-               "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq.\n", body,
-               {"p", "q", "dq", "ddq"});
+        finish(function("inverse_dynamics", "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq.\n",
+                        arguments({"p", "q", "dq", "ddq"}, {"Q"})),
+               body, names);
     }
 
-    void energies(std::ostringstream& out) {
+    void energies() {
         CodeNames names(model_, false);
         for (int which = 0; which < 2; ++which) {
             Body body(options_.cse);
-            body.block({{"const T energy", names(which == 0 ? mech_.K : mech_.U)}});
-            body.line("return energy;");
+            symbol energy("energy");
+            body.block({Target::local(energy, names(which == 0 ? mech_.K : mech_.U))});
+            body.add(CodeStatement::give(energy));
             if (which == 0)
-                finish(out, "T kinetic_energy(const Params<T>& p, const T* q, const T* dq)", "/// Kinetic energy K(q, dq) [J].\n", body,
-                       {"p", "q", "dq"});
+                finish(function("kinetic_energy", "/// Kinetic energy K(q, dq) [J].\n", arguments({"p", "q", "dq"}, {}), true), body, names);
             else
-                finish(out, "T potential_energy(const Params<T>& p, const T* q)", "/// Potential energy U(q) [J].\n", body, {"p", "q"});
+                finish(function("potential_energy", "/// Potential energy U(q) [J].\n", arguments({"p", "q"}, {}), true), body, names);
         }
     }
 
-    void rhs(std::ostringstream& out) {
-        out << "/// State derivative dx = f(x, u) [nx] for x = [q; dq].\n"
-               "template <class T>\ninline void rhs(const Params<T>& p, const T* x, const T* u, T* dx) noexcept {\n"
-               "    for (int i = 0; i < nq; ++i) dx[i] = x[nq + i];\n"
-               "    forward_dynamics(p, x, x + nq, u, dx + nq);\n}\n\n";
+    void rhs() {
+        OpCount before, after;
         for (const auto& s : stats_)
             if (s.function == "forward_dynamics") {
-                stats_.push_back({"rhs", s.before, s.after});
-                break;
+                before = s.before;
+                after = s.after;
             }
+        FunctionCode f = function("rhs", "/// State derivative dx = f(x, u) [nx] for x = [q; dq].\n", arguments({"p", "x", "u"}, {"dx"}));
+        f.loops = {"for (int i = 0; i < nq; ++i) dx[i] = x[nq + i];", "$api::forward_dynamics(p, x, x + nq, u, dx + nq);"};
+        add(std::move(f), before, after);
     }
 
     // ∂ddq/∂q_k = M⁻¹ (∂b/∂q_k − (∂M/∂q_k) ddq), ∂ddq/∂dq_k = M⁻¹ ∂b/∂dq_k, ∂ddq/∂u_j = M⁻¹ ∂b/∂u_j,
     // with b = Q − h: one factorization of M, 2 nq + nu solves.
-    void rhs_jacobian(std::ostringstream& out) {
+    void rhs_jacobian() {
         CodeNames names(model_, true);
         Body body(options_.cse);
         LinearSolveRecipe solve(n_, options_.solve);
-        auto x = solve.solve(b_symbols(), "x");
+        std::vector<symbol> bs = b_symbols();
+        auto x = solve.solve(as_ex(bs), "x");
 
-        // The late targets refer to ddq through the solve's own x_i symbols (found by name: the
-        // LDLᵀ recipe defines them in backward order).
+        // The late targets refer to ddq through the solve's own x_i symbols.
         GiNaC::exmap to_solution;
-        for (const auto& s : x)
-            for (unsigned i = 0; i < n_; ++i)
-                if (s.first.get_name() == "x_" + std::to_string(i)) to_solution[model_.coordinates[i].ddq] = s.first;
+        for (unsigned i = 0; i < n_; ++i) to_solution[model_.coordinates[i].ddq] = solution(x, i);
 
         matrix b(n_, 1);
         for (unsigned i = 0; i < n_; ++i) b(i, 0) = mech_.Q(i, 0) - mech_.h(i, 0);
@@ -667,11 +604,12 @@ private:
             unsigned a_column;
             bool in_B;
             std::vector<ex> rhs;
+            std::vector<symbol> entries;  // the local holding each nonzero rhs entry
         };
         std::vector<Column> columns;
         for (unsigned k = 0; k < n_; ++k) {
             const auto& c = model_.coordinates[k];
-            Column dq_col{"s" + std::to_string(k), n_ + k, false, {}}, q_col{"r" + std::to_string(k), k, false, {}};
+            Column dq_col{"s" + std::to_string(k), n_ + k, false, {}, {}}, q_col{"r" + std::to_string(k), k, false, {}, {}};
             for (unsigned i = 0; i < n_; ++i) {
                 ex r = b(i, 0).diff(c.q);
                 for (unsigned j = 0; j < n_; ++j) r -= mech_.M(i, j).diff(c.q) * model_.coordinates[j].ddq;
@@ -682,7 +620,7 @@ private:
             columns.push_back(dq_col);
         }
         for (unsigned j = 0; j < model_.nu(); ++j) {
-            Column w{"w" + std::to_string(j), j, true, {}};
+            Column w{"w" + std::to_string(j), j, true, {}, {}};
             for (unsigned i = 0; i < n_; ++i) w.rhs.push_back(b(i, 0).diff(model_.inputs[j].symbol));
             columns.push_back(w);
         }
@@ -692,34 +630,37 @@ private:
         for (auto& col : columns)
             for (unsigned i = 0; i < n_; ++i) {
                 col.rhs[i] = GiNaC::expand(col.rhs[i]);
+                col.entries.push_back(symbol(col.tag + "_" + std::to_string(i)));
                 if (col.rhs[i].is_zero()) continue;
                 for (const auto& c : model_.coordinates) needs_ddq = needs_ddq || col.rhs[i].has(c.ddq);
-                late.push_back({"const T " + col.tag + "_" + std::to_string(i), names(col.rhs[i].subs(to_solution))});
+                late.push_back(Target::local(col.entries[i], names(col.rhs[i].subs(to_solution))));
             }
         std::vector<Statement> middle = solve.factor();
         if (needs_ddq) middle.insert(middle.end(), x.begin(), x.end());
-        body.block(mass_and_bias_targets(names, needs_ddq), middle, late);
+        body.block(mass_and_bias_targets(names, solve, bs, needs_ddq), middle, late);
 
         const unsigned nx = 2 * n_;
-        body.line("for (int i = 0; i < nx * nx; ++i) A[i] = T(0);");
-        body.line("for (int i = 0; i < nx * nu; ++i) B[i] = T(0);");
-        for (unsigned i = 0; i < n_; ++i) body.line("A[" + std::to_string(i + (n_ + i) * nx) + "] = T(1);");
+        body.add(CodeStatement::fill("A", {"nx", "nx"}, 0));
+        body.add(CodeStatement::fill("B", {"nx", "nu"}, 0));
+        for (unsigned i = 0; i < n_; ++i) body.add(CodeStatement::store("A", i + (n_ + i) * nx, 1));
         for (const auto& col : columns) {
             bool any = false;
             std::vector<ex> rhs;
             for (unsigned i = 0; i < n_; ++i) {
                 any = any || !col.rhs[i].is_zero();
-                rhs.push_back(col.rhs[i].is_zero() ? ex(0) : ex(symbol(col.tag + "_" + std::to_string(i))));
+                rhs.push_back(col.rhs[i].is_zero() ? ex(0) : ex(col.entries[i]));
             }
             if (!any) continue;
-            body.plain(solve.solve(rhs, "y" + col.tag));
+            std::vector<Statement> y = solve.solve(rhs, "y" + col.tag);
+            body.plain(y);
             for (unsigned i = 0; i < n_; ++i) {
                 unsigned index = (n_ + i) + col.a_column * nx;  // rows nq.. of A or B, both nx rows
-                body.line(std::string(col.in_B ? "B[" : "A[") + std::to_string(index) + "] = y" + col.tag + "_" + std::to_string(i) + ";");
+                body.add(CodeStatement::store(col.in_B ? "B" : "A", index, solution(y, i, "y" + col.tag)));
             }
         }
-        finish(out, "void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)",
-               "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major.\n", body, {"p", "x", "u"});
+        finish(function("rhs_jacobian", "/// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major.\n",
+                        arguments({"p", "x", "u"}, {"A", "B"})),
+               body, names);
     }
 
     const Model& model_;
@@ -727,7 +668,8 @@ private:
     bool recursive_;
     const GenerateOptions& options_;
     unsigned n_;
-    std::string ns_;
+    ModelCode code_;
+    bool adding_helpers_ = false;
     std::vector<FunctionStats> stats_;
     std::map<std::string, OpCount> helper_ops_;  // of the loop forms' pieces
     OpCount solve_ops_, forward_ops_;
@@ -738,11 +680,11 @@ private:
 SolveMethod default_solve_method(std::size_t nq) { return nq <= 3 ? SolveMethod::closed_form : SolveMethod::ldlt; }
 
 GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const GenerateOptions& options) {
-    return HeaderWriter(model, &mech, options).write();
+    return CodeBuilder(model, &mech, options).build();
 }
 
 GeneratedHeader generate_recursive_header(const Model& model, const GenerateOptions& options) {
-    return HeaderWriter(model, nullptr, options).write();
+    return CodeBuilder(model, nullptr, options).build();
 }
 
 }  // namespace derive

@@ -1,4 +1,4 @@
-// The generated C++ header: the embedding API of a model (see README, "Generated code").
+// The generated code: the embedding API of a model, in C++ or C (see README, "Generated code").
 #pragma once
 
 #include <string>
@@ -10,11 +10,15 @@
 
 namespace derive {
 
+/// The language of the generated files: a C++17 header, or a C99 header and source.
+enum class Language { cpp, c };
+
 struct GenerateOptions {
     bool cse = true;                                  // off: every output printed in full
     SolveMethod solve = SolveMethod::closed_form;     // how forward dynamics solves M ddq = b
     std::string source_name;                          // the model file's name, for the first line
     std::string name_space;                           // namespace and file name; empty: the model's name
+    Language language = Language::cpp;
 };
 
 struct FunctionStats {
@@ -23,8 +27,9 @@ struct FunctionStats {
 };
 
 struct GeneratedHeader {
-    std::string file_name;  // <model name>.hpp
+    std::string file_name;  // <model name>.hpp (C: <model name>.h)
     std::string text;
+    std::string source_file_name, source_text;  // C only: <model name>.c
     std::vector<FunctionStats> stats;
 };
 

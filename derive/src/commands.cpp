@@ -130,6 +130,7 @@ GenerateOptions generate_options(const Model& model, const GenerateCommandOption
                                                 std::to_string(model.nq()) + ": use --solve ldlt or auto");
     g.source_name = std::filesystem::path(options.model).filename().string();
     g.name_space = options.name_space;
+    g.language = options.c ? Language::c : Language::cpp;
     if (!g.name_space.empty() && !is_cpp_identifier(g.name_space))
         throw InputError({"--namespace", 0, 0}, "'" + g.name_space + "' is not a C++ identifier");
     return g;
@@ -209,7 +210,10 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
     std::error_code ec;
     std::filesystem::create_directories(options.output_dir, ec);
     if (ec) throw OutputError(options.output_dir + ": cannot create folder: " + ec.message());
-    write_files_atomically({{(std::filesystem::path(options.output_dir) / header.file_name).string(), header.text}});
+    std::vector<OutputFile> files{{(std::filesystem::path(options.output_dir) / header.file_name).string(), header.text}};
+    if (!header.source_file_name.empty())
+        files.push_back({(std::filesystem::path(options.output_dir) / header.source_file_name).string(), header.source_text});
+    write_files_atomically(files);
     timer.stage("write");
     if (options.stats) {
         std::printf("formulation: %s\n", formulation.c_str());

@@ -37,11 +37,13 @@ int run_diff(const CommonOptions& common, const DiffOptions& options);
 struct GenerateCommandOptions {
     std::string model, output_dir;
     bool stats = false, no_cse = false;
+    bool c = false;              // a C99 header and source instead of the C++ header
     std::string solve = "auto";  // auto, closed, ldlt
     std::string name_space;      // empty: the model's name
     std::string formulation = "auto";  // auto, lagrange, recursive
 };
-/// Writes <output_dir>/<model name>.hpp (atomically); --stats prints operation counts.
+/// Writes <output_dir>/<model name>.hpp, or with --c <model name>.h and .c (atomically, all or
+/// none); --stats prints operation counts.
 int run_generate(const CommonOptions& common, const GenerateCommandOptions& options);
 
 struct ImportOptions {

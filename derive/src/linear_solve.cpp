@@ -84,14 +84,14 @@ std::vector<Statement> LinearSolveRecipe::factor_and_solve_once(const std::vecto
     }
     std::vector<Statement> out(factor_.begin(), factor_.begin() + 2);  // det, inv_det
     const symbol inv_det = GiNaC::ex_to<symbol>(ex(factor_[1].first));
+    std::vector<symbol> adj;
     for (unsigned i = 0; i < n_; ++i) {
         ex y = 0;
         for (unsigned j = 0; j < n_; ++j) y += adjugate_[i * n_ + j] * b[j];
-        symbol s(tag + "_adj" + std::to_string(i));
-        out.emplace_back(s, y.expand());
+        adj.emplace_back(tag + "_adj" + std::to_string(i));
+        out.emplace_back(adj.back(), y.expand());
     }
-    for (unsigned i = 0; i < n_; ++i)
-        out.emplace_back(symbol(tag + "_" + std::to_string(i)), symbol(tag + "_adj" + std::to_string(i)) * inv_det);
+    for (unsigned i = 0; i < n_; ++i) out.emplace_back(symbol(tag + "_" + std::to_string(i)), adj[i] * inv_det);
     return out;
 }
 

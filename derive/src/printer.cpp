@@ -48,11 +48,12 @@ public:
         if (GiNaC::is_a<GiNaC::function>(e)) {
             std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
             if (style_.syntax == Syntax::latex) name = "\\" + name;
+            if (style_.syntax == Syntax::c && name == "abs") name = "fabs";  // C's abs is for int
             std::string out = name + "(";
             for (std::size_t i = 0; i < e.nops(); ++i) out += (i ? ", " : "") + print(e.op(i)).text;
             return {out + ")", 3};
         }
-        if (e.is_equal(GiNaC::Pi)) return {style_.syntax == Syntax::latex ? "\\pi" : style_.syntax == Syntax::cpp ? literal(3.141592653589793238) : "Pi", 3};
+        if (e.is_equal(GiNaC::Pi)) return {style_.syntax == Syntax::latex ? "\\pi" : code() ? literal(3.141592653589793238) : "Pi", 3};
         std::ostringstream s;
         s << e;
         return {s.str(), 3};
@@ -69,7 +70,10 @@ private:
         return s.get_name();
     }
 
-    std::string literal(double v) const { return style_.scalar + "(" + double_literal(v) + ")"; }
+    bool code() const { return style_.syntax == Syntax::cpp || style_.syntax == Syntax::c; }
+    std::string literal(double v) const {
+        return style_.syntax == Syntax::c ? double_literal(v) : style_.scalar + "(" + double_literal(v) + ")";
+    }
 
     static std::string wrap(const Printed& p, int need) { return p.level < need ? "(" + p.text + ")" : p.text; }
 
@@ -84,14 +88,14 @@ private:
         bool negative = n.is_negative();
         numeric a = negative ? numeric(-n) : n;
         std::string t;
-        if (style_.syntax == Syntax::cpp) {
+        if (code()) {
             t = literal(a.to_double());
         } else if (style_.syntax == Syntax::latex && !a.is_integer() && a.is_rational()) {
             t = "\\frac{" + text_of(a.numer()) + "}{" + text_of(a.denom()) + "}";
         } else {
             t = text_of(a);
         }
-        bool atom = style_.syntax == Syntax::cpp || (a.is_integer() || style_.syntax == Syntax::latex);
+        bool atom = code() || (a.is_integer() || style_.syntax == Syntax::latex);
         if (negative) return {"-" + t, 0};
         return {t, atom ? 3 : 1};
     }
@@ -141,14 +145,14 @@ private:
 
         std::string times = style_.syntax == Syntax::latex ? " " : "*";
         std::string num_text, den_text;
-        bool exact = style_.syntax != Syntax::cpp;
+        bool exact = !code();
         // C++: one literal factor (1/2 → T(0.5)), no division by constants.
         if (!exact && coeff != 1) num_text = literal(coeff.to_double());
         if (exact && (coeff.numer() != 1 || (numer.empty() && style_.syntax != Syntax::latex))) num_text = text_of(coeff.numer());
         for (const auto& f : numer) num_text += (num_text.empty() ? "" : times) + f.second;
         if (exact && coeff.denom() != 1) den_text = text_of(coeff.denom());
         for (const auto& f : denom) den_text += (den_text.empty() ? "" : times) + f.second;
-        if (num_text.empty()) num_text = style_.syntax == Syntax::cpp ? literal(1) : "1";
+        if (num_text.empty()) num_text = code() ? literal(1) : "1";
 
         std::string out;
         if (den_text.empty()) {
@@ -170,9 +174,9 @@ private:
         if (integer && GiNaC::ex_to<numeric>(exponent).is_negative()) {
             Printed inv = print_power(base, -exponent);
             if (style_.syntax == Syntax::latex) return {"\\frac{1}{" + inv.text + "}", 3};
-            return {(style_.syntax == Syntax::cpp ? literal(1) : "1") + "/" + wrap(inv, 2), 1};
+            return {(code() ? literal(1) : "1") + "/" + wrap(inv, 2), 1};
         }
-        if (style_.syntax == Syntax::cpp) {
+        if (code()) {
             if (integer) {
                 // Integer powers as multiplications: no pow() call for x^2, x^3.
                 long n = GiNaC::ex_to<numeric>(exponent).to_long();

@@ -11,14 +11,15 @@ namespace derive {
 /// GiNaC orders the operands of sums and products by hash values seeded from addresses that
 /// change with every process (ASLR), so its own printing is not reproducible. These printers
 /// sort operands by their GiNaC-syntax text instead (numeric factors first, sin/cos last):
-/// the same expression prints the same in every process.
-enum class Syntax { ginac, latex, cpp };
+/// the same expression prints the same in every process. `c` is `cpp` for C99 and double:
+/// bare literals, fabs.
+enum class Syntax { ginac, latex, cpp, c };
 
 struct PrintStyle {
     Syntax syntax = Syntax::ginac;
     /// Name of a symbol in the output; by default its GiNaC name (LaTeX: its TeX name).
     std::function<std::string(const GiNaC::symbol&)> symbol_name;
-    /// C++ only: the scalar type that wraps every literal, e.g. T(0.5).
+    /// C++ only: the scalar type that wraps every literal, e.g. T(0.5) (C prints 0.5).
     std::string scalar = "T";
 };
 
