@@ -37,3 +37,14 @@ if(CLANG)
   add_test(NAME "generated C compiles clean with clang -std=c99 -pedantic"
            COMMAND ${CLANG} ${derive_c_flags} -Wshadow -Wconversion -fsyntax-only ${derive_c_sources})
 endif()
+
+# The CUDA macro: what nvcc would see, by the preprocessor with stand-ins for its keywords, and a
+# compile with them standing for attributes (nvcc itself is not on these machines).
+derive_add_test(test_host_device)
+add_dependencies(test_host_device test_c_emitter)  # chain_spatial_12.hpp, the loop form
+target_compile_definitions(test_host_device PRIVATE DERIVE_C_EMITTER_GENERATED="${derive_c_dir}")
+add_test(NAME "generated headers compile with the CUDA qualifiers as attributes"
+         COMMAND g++ -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Werror -D__CUDACC__
+                 "-D__host__=__attribute__((nothrow))" "-D__device__=__attribute__((cold))"
+                 -I${PROJECT_SOURCE_DIR}/generated -I${CMAKE_CURRENT_SOURCE_DIR} -I${derive_c_dir}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/host_device_standin.cpp)

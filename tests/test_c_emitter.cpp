@@ -224,3 +224,22 @@ TEST_CASE("derive generate --c writes identical bytes in two processes, folders 
         CHECK(run("ls '" + a + "'").out == stem + ".c\n" + stem + ".h\n");  // no .hpp, no temporaries
     }
 }
+
+TEST_CASE("derive generate --c changes both files or neither") {
+    std::string out = temp_folder("c-atomic");
+    const std::string model = source_path("derive/models/furuta_paper.toml");
+    // An older header in place, and a folder where the source should go: the source cannot be
+    // renamed into place, so the header must stay as it was and no temporary may remain.
+    write_file(out + "/furuta_paper.h", "older\n");
+    REQUIRE(run("mkdir '" + out + "/furuta_paper.c'").status == 0);
+    auto r = run(derive_binary() + " generate '" + model + "' --c -o '" + out + "'");
+    CHECK(r.status == 2);
+    CHECK(r.out.find("furuta_paper.c") != std::string::npos);
+    CHECK(read_file(out + "/furuta_paper.h") == "older\n");
+    CHECK(run("ls -A '" + out + "'").out == "furuta_paper.c\nfuruta_paper.h\n");
+    // Without an older header there is none afterwards either.
+    REQUIRE(run("rm '" + out + "/furuta_paper.h'").status == 0);
+    r = run(derive_binary() + " generate '" + model + "' --c -o '" + out + "'");
+    CHECK(r.status == 2);
+    CHECK(run("ls -A '" + out + "'").out == "furuta_paper.c\n");
+}

@@ -66,11 +66,34 @@ void write_files_atomically(const std::vector<OutputFile>& files) {
             }
             if (::close(fd) != 0) throw OutputError(f.path + ": cannot close: " + std::strerror(errno));
         }
-        for (std::size_t i = 0; i < files.size(); ++i) {
-            if (::rename(temps[i].c_str(), files[i].path.c_str()) != 0)
-                throw OutputError(files[i].path + ": cannot replace: " + std::strerror(errno));
-            temps[i].clear();
+        // Several files (a C header and its source) change together or not at all: each existing
+        // target is first kept under a second name (a hard link), so that when a later rename
+        // fails the earlier ones are undone.
+        std::vector<std::string> kept(files.size());
+        for (std::size_t i = 0; files.size() > 1 && i < files.size(); ++i) {
+            if (::access(files[i].path.c_str(), F_OK) != 0) continue;
+            std::string k = temps[i] + "-kept";
+            if (::link(files[i].path.c_str(), k.c_str()) == 0) kept[i] = k;
         }
+        std::size_t renamed = 0;
+        try {
+            for (; renamed < files.size(); ++renamed) {
+                if (::rename(temps[renamed].c_str(), files[renamed].path.c_str()) != 0)
+                    throw OutputError(files[renamed].path + ": cannot replace: " + std::strerror(errno));
+                temps[renamed].clear();
+            }
+        } catch (...) {
+            for (std::size_t i = 0; i < renamed; ++i) {
+                if (!kept[i].empty()) ::rename(kept[i].c_str(), files[i].path.c_str());
+                else ::unlink(files[i].path.c_str());
+                kept[i].clear();
+            }
+            for (const auto& k : kept)
+                if (!k.empty()) ::unlink(k.c_str());
+            throw;
+        }
+        for (const auto& k : kept)
+            if (!k.empty()) ::unlink(k.c_str());
     } catch (...) {
         cleanup();
         throw;
