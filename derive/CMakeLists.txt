@@ -4,6 +4,7 @@ add_library(derive_lib STATIC
   src/expression_parser.cpp
   src/toml_access.cpp
   src/model.cpp
+  src/identifiers.cpp
   src/model_file.cpp
   src/trig_canonical.cpp
   src/mechanics.cpp
@@ -33,6 +34,8 @@ add_library(derive_lib STATIC
 )
 find_package(Threads REQUIRED)
 target_include_directories(derive_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The one file writer, header-only in the runtime (derive_runtime/atomic_file.hpp); nothing linked.
+target_include_directories(derive_lib PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 target_link_libraries(derive_lib PUBLIC PkgConfig::GINAC PkgConfig::CLN PkgConfig::URDFDOM Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus
                       PRIVATE derive_warnings)
 target_compile_definitions(derive_lib PUBLIC DERIVE_VERSION="${PROJECT_VERSION}")

@@ -22,6 +22,9 @@ derive_add_test(test_paper_check)
 derive_add_test(test_cli)
 derive_add_test(test_bad_models)
 derive_add_test(test_generated_files)
+derive_add_test(test_header_text)
+derive_add_test(test_output_files)
+derive_add_test(test_limits)
 
 # Generated code: the checked-in header, and variants generated at build time by
 # derive_generate() (the CMake function users call for their own models).
@@ -35,6 +38,7 @@ derive_generate(TARGET test_generated_code MODEL ${PROJECT_SOURCE_DIR}/derive/mo
                 NAMESPACE furuta_paper_ldlt OPTIONS --solve ldlt)
 derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml)
 derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/slider.toml)
+derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/header_words.toml)
 derive_generate(TARGET test_generated_code MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml
                 NAMESPACE cart_double_pendulum_ldlt OPTIONS --solve ldlt)
 

@@ -5,6 +5,7 @@
 #include "dual.hpp"
 #include "furuta_full.hpp"
 #include "furuta_paper.hpp"
+#include "header_words.hpp"
 #include "instantiate_generated.hpp"
 #include "slider.hpp"
 
@@ -12,6 +13,7 @@ DERIVE_INSTANTIATE(furuta_paper)
 DERIVE_INSTANTIATE(furuta_full)
 DERIVE_INSTANTIATE(cart_double_pendulum)
 DERIVE_INSTANTIATE(slider)
+DERIVE_INSTANTIATE(header_words)  // parameters named p, q, M, nq, t0_0, ... (issue 11, item 5)
 
 int main() {
     instantiate_furuta_paper<double>();
@@ -25,4 +27,6 @@ int main() {
     instantiate_slider<double>();
     instantiate_slider<float>();
     instantiate_slider<ad::Dual>();
+    instantiate_header_words<double>();
+    instantiate_header_words<ad::Dual>();
 }

@@ -20,10 +20,8 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// Writes each file to a temporary file in its target folder, flushes it to disk, then
-/// renames all of them into place. On any error every temporary file is removed and no
-/// existing output has changed (a rename is atomic; renames happen only after every
-/// temporary file was written in full).
+/// Writes every file or none (derive_runtime::write_files_atomically: temporaries renamed into
+/// place, symbolic links followed, character devices and FIFOs written through).
 void write_files_atomically(const std::vector<OutputFile>& files);
 
 /// Test hook: when set, fails a write after this many bytes in total (negative: off).

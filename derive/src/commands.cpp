@@ -131,8 +131,10 @@ GenerateOptions generate_options(const Model& model, const GenerateCommandOption
     g.source_name = std::filesystem::path(options.model).filename().string();
     g.name_space = options.name_space;
     g.language = options.c ? Language::c : Language::cpp;
-    if (!g.name_space.empty() && !is_cpp_identifier(g.name_space))
+    if (!g.name_space.empty() && !is_identifier(g.name_space))
         throw InputError({"--namespace", 0, 0}, "'" + g.name_space + "' is not a C++ identifier");
+    if (std::string why = g.name_space.empty() ? "" : reserved_because(g.name_space); !why.empty())
+        throw InputError({"--namespace", 0, 0}, "'" + g.name_space + "' is reserved: " + why);
     return g;
 }
 

@@ -10,32 +10,12 @@
 #include <set>
 #include <sstream>
 
+#include "identifiers.hpp"
 #include "toml_access.hpp"
 #include "urdf_import.hpp"
 
 namespace derive {
 namespace {
-
-const std::set<std::string>& reserved_names() {
-    // Functions and constants of the expression syntax, and words the generated C++ uses.
-    static const std::set<std::string> names = {
-        "sin", "cos", "tan", "sqrt", "exp", "log", "abs", "Pi",
-        "T",  // the generated code's scalar type
-        "alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch", "char", "class",
-        "const", "constexpr", "continue", "default", "delete", "do", "double", "else", "enum", "extern",
-        "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "namespace", "new",
-        "noexcept", "not", "nullptr", "operator", "or", "private", "protected", "public", "register",
-        "return", "short", "signed", "sizeof", "static", "struct", "switch", "template", "this", "throw",
-        "true", "try", "typedef", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
-        "while", "xor", "std"};
-    return names;
-}
-
-bool is_identifier(const std::string& s) {
-    if (s.empty() || s.size() > 64) return false;
-    if (!(std::isalpha(static_cast<unsigned char>(s[0])))) return false;
-    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
 
 /// Builds the model in stages so each stage's errors have the context they need.
 class ModelReader {
@@ -47,9 +27,11 @@ public:
                                       "potential", "gravity"});
         model_.file = doc_.file();
         model_.name = doc_.required_string(doc_.root(), "name", "the model");
-        if (!is_identifier(model_.name) || reserved_names().count(model_.name))
+        if (!is_identifier(model_.name))
             throw InputError(doc_.pos_of(doc_.root(), "name"),
                              "model name '" + model_.name + "' must be a C++ identifier (letters, digits, _)");
+        if (std::string why = reserved_because(model_.name); !why.empty())
+            throw InputError(doc_.pos_of(doc_.root(), "name"), "model name '" + model_.name + "' is reserved: " + why);
         model_.description = doc_.optional_string(doc_.root(), "description");
         declare_names();
         table_ = model_.symbols();
@@ -63,7 +45,8 @@ private:
     void claim(const std::string& name, const SourcePos& pos, const std::string& what) {
         if (!is_identifier(name))
             throw InputError(pos, what + " name '" + name + "' must be an identifier (a letter, then letters, digits or _)");
-        if (reserved_names().count(name)) throw InputError(pos, what + " name '" + name + "' is reserved");
+        if (std::string why = reserved_because(name); !why.empty())
+            throw InputError(pos, what + " name '" + name + "' is reserved: " + why);
         auto [it, fresh] = claimed_.emplace(name, pos);
         if (!fresh) throw InputError(pos, "duplicate name '" + name + "' (first declared at " + it->second.str() + ")");
     }
@@ -496,8 +479,6 @@ private:
 };
 
 }  // namespace
-
-bool is_cpp_identifier(const std::string& name) { return is_identifier(name) && !reserved_names().count(name); }
 
 std::string read_input_file(const std::string& path, std::size_t max_bytes) {
     std::ifstream in(path, std::ios::binary);

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "identifiers.hpp"
 #include "model.hpp"
 
 namespace derive {
@@ -16,9 +17,6 @@ Model load_model_file(const std::string& path);
 
 /// Same, from text already in memory (used by tests and the fuzzer).
 Model load_model_text(const std::string& text, const std::string& display_path);
-
-/// True for a name usable as a C++ identifier and model name (not a keyword).
-bool is_cpp_identifier(const std::string& name);
 
 /// Reads a whole file with the size limit; errors name the file.
 std::string read_input_file(const std::string& path, std::size_t max_bytes);

@@ -5,7 +5,9 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 namespace derive {
@@ -39,7 +41,18 @@ class Printer {
 public:
     explicit Printer(const PrintStyle& style) : style_(style) {}
 
+    // Every node is printed once: a sum or product needs each operand's text and its order
+    // key, and without the memo a nested expression costs 2^depth (issue 11, item 6).
     Printed print(const ex& e) {
+        auto hit = memo_.find(e);
+        if (hit != memo_.end()) return hit->second;
+        Printed p = print_uncached(e);
+        memo_.emplace(e, p);
+        return p;
+    }
+
+private:
+    Printed print_uncached(const ex& e) {
         if (GiNaC::is_a<GiNaC::add>(e)) return print_add(e);
         if (GiNaC::is_a<GiNaC::mul>(e)) return print_mul(e);
         if (GiNaC::is_a<GiNaC::numeric>(e)) return print_numeric(GiNaC::ex_to<numeric>(e));
@@ -59,7 +72,6 @@ public:
         return {s.str(), 3};
     }
 
-private:
     std::string symbol(const GiNaC::symbol& s) const {
         if (style_.symbol_name) return style_.symbol_name(s);
         if (style_.syntax == Syntax::latex) {
@@ -80,8 +92,8 @@ private:
     // The order key is always the GiNaC-syntax text, so all three syntaxes order alike.
     std::string key(const ex& e) {
         if (style_.syntax == Syntax::ginac) return print(e).text;
-        PrintStyle plain;
-        return Printer(plain).print(e).text;
+        if (!plain_) plain_ = std::make_unique<Printer>(plain_style_);
+        return plain_->print(e).text;
     }
 
     Printed print_numeric(const numeric& n) {
@@ -195,6 +207,9 @@ private:
     }
 
     const PrintStyle& style_;
+    std::unordered_map<ex, Printed, std::hash<ex>, GiNaC::ex_is_equal> memo_;
+    PrintStyle plain_style_;
+    std::unique_ptr<Printer> plain_;  // prints the order keys of the other syntaxes
 };
 
 }  // namespace

@@ -914,6 +914,8 @@ std::string urdf_identifier(const std::string& name, const std::string& prefix) 
         if (std::isalnum(c) || c == '_') id += static_cast<char>(c);
         else if (!id.empty() && id.back() != '_') id += '_';
     }
+    // "__" is reserved to the compiler: runs of _ become one.
+    for (std::size_t i; (i = id.find("__")) != std::string::npos;) id.erase(i, 1);
     while (!id.empty() && id.back() == '_') id.pop_back();
     while (!id.empty() && id.front() == '_') id.erase(id.begin());
     if (id.empty()) return id;

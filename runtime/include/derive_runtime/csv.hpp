@@ -15,9 +15,10 @@ std::string trajectory_csv(const ModelInfo& info, const Trajectory& trajectory);
 /// The shortest decimal text that reads back as exactly t.
 std::string format_time(double t);
 
-/// Writes `text` to `path` through a temporary file `path.tmp-<pid>` in the same folder and a
-/// rename, so the target is never half-written. Temporaries of `path` left by processes that no
-/// longer exist (killed mid-write) are removed first. Throws std::runtime_error naming the file.
+/// Writes `text` to `path` whole or not at all (write_files_atomically in atomic_file.hpp: a
+/// temporary `path.tmp-<pid>` renamed into place, stale temporaries of dead processes removed,
+/// symbolic links followed, devices and FIFOs written through). Throws std::runtime_error
+/// naming the file.
 void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace derive_runtime
