@@ -1,6 +1,8 @@
 // The paper diff on the real transcription, and on deliberately wrong copies of it.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "model_file.hpp"
 #include "paper_diff.hpp"
 #include "test_support.hpp"
@@ -116,4 +118,37 @@ TEST_CASE("JSON output has the documented shape") {
           std::string::npos);
     CHECK(json.find("\"only_in_paper\": [\"2*") != std::string::npos);
     CHECK(json_string("a\"b\\c\n") == "\"a\\\"b\\\\c\\n\"");
+}
+
+TEST_CASE("a transcription that declares another model is refused at its 'model' key") {
+    // Checked against the wrong model every difference would be blamed on the paper, and check's
+    // exit status is read by scripts: refused, not warned about (issue 11, item 13).
+    std::string text = transcription();
+    const std::string key = "model = \"furuta_paper\"";
+    std::size_t at = text.find(key);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, key.size(), "model = \"some_other_robot\"");
+    int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    try {
+        check_text(text);
+        FAIL("accepted");
+    } catch (const InputError& e) {
+        CHECK(e.pos().line == line);
+        CHECK(e.pos().column == 9);
+        CHECK(e.reason().find("this transcription is of model 'some_other_robot', not of 'furuta_paper'") == 0);
+    }
+}
+
+TEST_CASE("an error inside a multi-line or escaped paper string is reported where it is in the file") {
+    std::string text = transcription();
+    std::string bad = "\n[[equation]]\nnumber = \"99\"\nquantity = \"K\"\nprinted = \"\"\"\n  theta0 +\n    nosuch\"\"\"\n";
+    int lines = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+    try {
+        check_text(text + bad);
+        FAIL("accepted");
+    } catch (const InputError& e) {
+        CHECK(e.pos().line == lines + 6);  // the line of 'nosuch', not of the opening quotes
+        CHECK(e.pos().column == 5);
+        CHECK(e.reason() == "unknown symbol 'nosuch' in expression \"theta0 + nosuch\"");
+    }
 }

@@ -139,7 +139,7 @@ GenerateOptions generate_options(const Model& model, const GenerateCommandOption
 }
 
 /// The Lagrangian header, after refusing a singular or indefinite M.
-GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, const std::string& file, std::size_t max_terms,
+GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, std::size_t max_terms,
                                   double max_seconds, StageTimer& timer) {
     Mechanics mech = derive_mechanics(model, max_terms, max_seconds);
     timer.stage("derive");
@@ -149,8 +149,10 @@ GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, 
                                                            "' has no inertia (M[" + std::to_string(i) + "," + std::to_string(i) +
                                                            "] = 0): the mass matrix is singular");
     std::string where;
-    if (!mass_matrix_positive_definite(model, mech.M, where))
-        throw InputError({file, 0, 0}, "the mass matrix is singular or indefinite: " + where);
+    unsigned pivot = 0;
+    if (!mass_matrix_positive_definite(model, mech.M, where, &pivot))
+        throw InputError(model.coordinates[pivot].pos, "the mass matrix is singular or indefinite in the direction of coordinate '" +
+                                                           model.coordinates[pivot].name + "': " + where);
     timer.stage("check M");
     GeneratedHeader h = generate_header(model, mech, g);
     timer.stage("emit (lagrange)");
@@ -196,17 +198,17 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
             // with symbolic origin angles can be small in joints yet huge symbolically.
             StageTimer quiet(false);
             std::optional<std::string> text = run_in_child(std::min(common.max_seconds, 3.0), [&] {
-                GeneratedHeader h = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, quiet);
+                GeneratedHeader h = lagrangian_header(model, g, common.max_terms, common.max_seconds, quiet);
                 return std::to_string(forward_dynamics_ops(h)) + "\n" + h.text;
             });
             timer.stage(text ? "lagrange (compared)" : "lagrange (too large, skipped)");
             if (text && std::stol(text->substr(0, text->find('\n'))) < forward_dynamics_ops(header)) {
-                header = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, quiet);
+                header = lagrangian_header(model, g, common.max_terms, common.max_seconds, quiet);
                 formulation = "lagrange";
             }
         }
     } else {
-        header = lagrangian_header(model, g, options.model, common.max_terms, common.max_seconds, timer);
+        header = lagrangian_header(model, g, common.max_terms, common.max_seconds, timer);
         formulation = "lagrange";
     }
     std::error_code ec;

@@ -26,15 +26,15 @@ const std::map<std::string, std::function<ex(const ex&)>>& unary_functions() {
 
 class Parser {
 public:
-    Parser(const std::string& text, const SymbolTable& symbols, const SourcePos& start)
-        : text_(text), symbols_(symbols), start_(start) {}
+    Parser(const std::string& text, const SymbolTable& symbols, std::function<SourcePos(std::size_t)> where)
+        : text_(text), symbols_(symbols), where_(std::move(where)) {}
 
     ex parse() {
         skip_space();
         if (at_end()) fail(pos_, "empty expression");
         ex e = sum();
         skip_space();
-        if (!at_end()) fail(pos_, std::string("unexpected '") + text_[pos_] + "'");
+        if (!at_end()) fail(pos_, "unexpected '" + character_at(pos_) + "'");
         if (expanded_terms(e) > max_expanded_terms)
             fail(0, "expression would expand to more than " + std::to_string(static_cast<long>(max_expanded_terms)) + " terms");
         return e;
@@ -63,10 +63,27 @@ public:
 
 private:
     [[noreturn]] void fail(std::size_t at, const std::string& what) const {
-        throw InputError(start_.shifted(static_cast<int>(at)), what + " in expression \"" + excerpt() + "\"");
+        throw InputError(where_(at), what + " in expression \"" + excerpt() + "\"");
     }
 
-    std::string excerpt() const { return text_.size() <= 60 ? text_ : text_.substr(0, 57) + "..."; }
+    // One line, whatever the expression spans: each run of white space shows as one space.
+    std::string excerpt() const {
+        std::string flat;
+        for (char c : text_) {
+            bool space = std::isspace(static_cast<unsigned char>(c));
+            if (!space) flat += c;
+            else if (!flat.empty() && flat.back() != ' ') flat += ' ';
+        }
+        while (!flat.empty() && flat.back() == ' ') flat.pop_back();
+        return flat.size() <= 60 ? flat : flat.substr(0, 57) + "...";
+    }
+
+    // The whole UTF-8 sequence at `at`, so that a message never holds half a character.
+    std::string character_at(std::size_t at) const {
+        std::size_t end = at + 1;
+        while (end < text_.size() && (static_cast<unsigned char>(text_[end]) >> 6) == 0x2) ++end;
+        return text_.substr(at, end - at);
+    }
 
     bool at_end() const { return pos_ >= text_.size(); }
     void skip_space() {
@@ -173,7 +190,7 @@ private:
         }
         if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return identifier();
-        fail(pos_, std::string("unexpected '") + c + "'");
+        fail(pos_, "unexpected '" + character_at(pos_) + "'");
     }
 
     ex number() {
@@ -232,7 +249,7 @@ private:
 
     const std::string& text_;
     const SymbolTable& symbols_;
-    SourcePos start_;
+    std::function<SourcePos(std::size_t)> where_;
     std::size_t pos_ = 0;
     int depth_ = 0;
 };
@@ -240,7 +257,12 @@ private:
 }  // namespace
 
 GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols, const SourcePos& start) {
-    return Parser(text, symbols, start).parse();
+    return Parser(text, symbols, [start](std::size_t at) { return start.shifted(static_cast<int>(at)); }).parse();
+}
+
+GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols,
+                           const std::function<SourcePos(std::size_t)>& where) {
+    return Parser(text, symbols, where).parse();
 }
 
 }  // namespace derive

@@ -3,6 +3,8 @@
 
 #include <ginac/ginac.h>
 
+#include <cstddef>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -31,5 +33,10 @@ inline constexpr long max_integer_exponent = 64;
 /// Errors are reported at `start` shifted by the column of the offending token.
 GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols,
                            const SourcePos& start);
+
+/// Same, errors reported where `where` places byte `offset` of `text` (for text decoded from a
+/// TOML string: escapes and line breaks in the file, see toml_access::string_positions).
+GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols,
+                           const std::function<SourcePos(std::size_t offset)>& where);
 
 }  // namespace derive

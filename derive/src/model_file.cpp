@@ -20,7 +20,7 @@ namespace {
 /// Builds the model in stages so each stage's errors have the context they need.
 class ModelReader {
 public:
-    ModelReader(const toml::table& root, std::string file) : doc_(root, std::move(file)) {}
+    ModelReader(const toml::table& root, std::string file, const std::string& source) : doc_(root, std::move(file), &source) {}
 
     Model read() {
         doc_.allow_only(doc_.root(), {"name", "description", "coordinates", "parameters", "inputs", "bodies",
@@ -128,8 +128,7 @@ private:
         if (node.is_integer() || node.is_floating_point()) return GiNaC::numeric(doc_.finite_number(node, context));
         const auto* s = node.as_string();
         if (!s) throw InputError(pos, context + " must be an expression in a string, not " + toml_access::type_name(node));
-        // The expression starts one column after the opening quote.
-        return parse_expression(s->get(), table_, pos.shifted(1));
+        return parse_expression(s->get(), table_, doc_.string_positions(node));
     }
 
     std::array<GiNaC::ex, 3> vector3(const toml::table& t, const std::string& key, const std::string& context) {
@@ -496,7 +495,7 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes) {
 
 Model load_model_text(const std::string& text, const std::string& display_path) {
     toml::table root = toml_access::parse(text, display_path, "model");
-    return ModelReader(root, display_path).read();
+    return ModelReader(root, display_path, text).read();
 }
 
 Model load_model_file(const std::string& path) {

@@ -14,15 +14,24 @@ using GiNaC::matrix;
 
 class PaperReader {
 public:
-    PaperReader(const toml::table& root, const std::string& file, const Model& model,
+    PaperReader(const toml::table& root, const std::string& file, const std::string& source, const Model& model,
                 const std::map<std::string, matrix>& quantities)
-        : doc_(root, file), model_(model), quantities_(quantities) {}
+        : doc_(root, file, &source), model_(model), quantities_(quantities) {}
 
     Paper read() {
         doc_.allow_only(doc_.root(), {"title", "citation", "model", "notation", "equation", "not_checked"});
         paper_.file = doc_.file();
         paper_.title = doc_.optional_string(doc_.root(), "title");
         paper_.citation = doc_.optional_string(doc_.root(), "citation");
+        // A transcription of another model's paper is refused, not warned about: check's exit
+        // status is read by scripts, and every difference would be blamed on the paper.
+        if (doc_.root().contains("model")) {
+            std::string declared = doc_.required_string(doc_.root(), "model", "the paper");
+            if (declared != model_.name)
+                throw InputError(doc_.pos_of(doc_.root(), "model"),
+                                 "this transcription is of model '" + declared + "', not of '" + model_.name +
+                                     "' (the model file's name): check a paper against the model it transcribes, or change 'model'");
+        }
         build_symbols();
         if (const toml::array* eqs = doc_.optional_array(doc_.root(), "equation", "the paper"))
             for (const toml::node& n : *eqs) paper_.equations.push_back(read_equation(doc_.as_table(n, "each equation")));
@@ -58,7 +67,7 @@ private:
                 const auto* target = node.as_string();
                 if (!target) throw InputError(pos, "notation '" + alias + "' must be a string naming what the paper means");
                 GiNaC::symbol placeholder(alias);
-                ex meaning = parse_expression(target->get(), model_.symbols(), pos.shifted(1));
+                ex meaning = parse_expression(target->get(), model_.symbols(), doc_.string_positions(node));
                 aliases_[placeholder] = meaning;
                 alias_text_[alias] = target->get();
                 symbols_[alias] = placeholder;
@@ -69,7 +78,7 @@ private:
     ex printed_expression(const toml::node& node, const std::string& what, std::vector<std::string>& used) {
         const auto* s = node.as_string();
         if (!s) throw InputError(doc_.pos_of(node), what + " must be an expression in a string, not " + toml_access::type_name(node));
-        ex e = parse_expression(s->get(), symbols_, doc_.pos_of(node).shifted(1));
+        ex e = parse_expression(s->get(), symbols_, doc_.string_positions(node));
         for (const auto& [placeholder, meaning] : aliases_)
             if (e.has(placeholder)) {
                 std::string name = GiNaC::ex_to<GiNaC::symbol>(placeholder).get_name();
@@ -152,7 +161,7 @@ private:
 Paper load_paper_text(const std::string& text, const std::string& display_path, const Model& model,
                       const std::map<std::string, GiNaC::matrix>& quantities) {
     toml::table root = toml_access::parse(text, display_path, "paper");
-    return PaperReader(root, display_path, model, quantities).read();
+    return PaperReader(root, display_path, text, model, quantities).read();
 }
 
 Paper load_paper_file(const std::string& path, const Model& model, const std::map<std::string, GiNaC::matrix>& quantities) {

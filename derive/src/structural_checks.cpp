@@ -51,7 +51,7 @@ CheckResult symbolic(const std::string& name, const TrigCanonical& trig, const m
 
 }  // namespace
 
-bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::string& where) {
+bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::string& where, unsigned* pivot) {
     const unsigned n = M.rows();
     Sampler rng{20261214};
     GiNaC::exmap values = model.parameter_values();
@@ -77,6 +77,7 @@ bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::str
                     s << " " << c.name << " = " << GiNaC::ex_to<GiNaC::numeric>(at[c.q]).to_double();
                 s << " (pivot " << j << " is " << d << ")";
                 where = s.str();
+                if (pivot) *pivot = j;
                 return false;
             }
             A[j * n + j] = std::sqrt(d);

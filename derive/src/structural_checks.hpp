@@ -27,7 +27,9 @@ std::vector<CheckResult> structural_checks(const Model& model, const Mechanics& 
 GiNaC::matrix time_derivative(const Model& model, const GiNaC::matrix& m);
 
 /// True when M is numerically positive definite at every sampled state; otherwise
-/// `where` describes the first failing state.
-bool mass_matrix_positive_definite(const Model& model, const GiNaC::matrix& M, std::string& where);
+/// `where` describes the first failing state and `pivot` (if given) is the Cholesky pivot that
+/// failed: the coordinate whose direction the earlier ones leave without inertia.
+bool mass_matrix_positive_definite(const Model& model, const GiNaC::matrix& M, std::string& where,
+                                   unsigned* pivot = nullptr);
 
 }  // namespace derive

@@ -1,6 +1,7 @@
 // Implementation of the typed TOML accessors.
 #include "toml_access.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -33,6 +34,56 @@ SourcePos pos_at_offset(const std::string& s, std::size_t offset, const std::str
         }
     }
     return {file, line, col};
+}
+
+// Byte offset of (line, column) in `s`, the column counted in code points as toml++ does.
+std::size_t offset_of(const std::string& s, int line, int column) {
+    std::size_t i = 0;
+    for (int l = 1; l < line && i < s.size(); ++i)
+        if (s[i] == '\n') ++l;
+    for (int c = 1; c < column && i < s.size(); ++c) {
+        ++i;
+        while (i < s.size() && (static_cast<unsigned char>(s[i]) >> 6) == 0x2) ++i;
+    }
+    return i;
+}
+
+std::size_t utf8_length(unsigned long code_point) {
+    return code_point < 0x80 ? 1 : code_point < 0x800 ? 2 : code_point < 0x10000 ? 3 : 4;
+}
+
+// Byte offset in `s` of byte `at` of the value of the string literal starting at `open` (its
+// first quote), following TOML's rules: escapes in basic strings, none in literal ones, a
+// newline right after an opening """ dropped, a line-ending backslash eating the whitespace.
+std::size_t source_offset(const std::string& s, std::size_t open, std::size_t at) {
+    const std::size_t n = s.size();
+    const char quote = s[open];
+    const bool multi = s.compare(open, 3, std::string(3, quote)) == 0, literal = quote == '\'';
+    std::size_t i = open + (multi ? 3 : 1), decoded = 0;
+    if (multi && i < n && s[i] == '\n') ++i;
+    else if (multi && i + 1 < n && s[i] == '\r' && s[i + 1] == '\n') i += 2;
+    while (i < n && decoded < at) {
+        if (multi && s[i] == '\r' && i + 1 < n && s[i + 1] == '\n') {  // CRLF reads as one \n
+            i += 2;
+            ++decoded;
+        } else if (!literal && s[i] == '\\' && i + 1 < n) {
+            char e = s[i + 1];
+            if (e == 'u' || e == 'U') {
+                std::size_t digits = e == 'u' ? 4 : 8;
+                decoded += utf8_length(std::stoul(s.substr(i + 2, digits), nullptr, 16));
+                i += 2 + digits;
+            } else if (multi && (e == ' ' || e == '\t' || e == '\n' || e == '\r')) {
+                for (++i; i < n && std::isspace(static_cast<unsigned char>(s[i]));) ++i;
+            } else {
+                i += 2;
+                ++decoded;
+            }
+        } else {
+            ++i;
+            ++decoded;
+        }
+    }
+    return i;
 }
 
 }  // namespace
@@ -74,6 +125,18 @@ std::string format_double(double v) {
 SourcePos Document::pos_of(const toml::node& node) const {
     const auto& b = node.source().begin;
     return {file_, static_cast<int>(b.line), static_cast<int>(b.column)};
+}
+
+StringPositions Document::string_positions(const toml::node& node) const {
+    SourcePos begin = pos_of(node);
+    if (!source_ || !node.is_string() || begin.line <= 0)
+        return [begin](std::size_t at) { return begin.shifted(1 + static_cast<int>(at)); };
+    const std::string* source = source_;
+    std::size_t open = offset_of(*source, begin.line, begin.column);
+    if (open >= source->size() || ((*source)[open] != '"' && (*source)[open] != '\''))
+        return [begin](std::size_t at) { return begin.shifted(1 + static_cast<int>(at)); };
+    std::string file = file_;
+    return [source, open, file](std::size_t at) { return pos_at_offset(*source, source_offset(*source, open, at), file); };
 }
 
 SourcePos Document::pos_of(const toml::table& t, const std::string& key) const {

@@ -3,6 +3,8 @@
 
 #include <toml++/toml.h>
 
+#include <cstddef>
+#include <functional>
 #include <initializer_list>
 #include <string>
 
@@ -17,9 +19,15 @@ toml::table parse(const std::string& text, const std::string& file, const std::s
 std::string type_name(const toml::node& node);
 std::string format_double(double v);
 
+/// The place in the file of byte `offset` of a string's decoded value.
+using StringPositions = std::function<SourcePos(std::size_t offset)>;
+
 class Document {
 public:
-    Document(const toml::table& root, std::string file) : root_(root), file_(std::move(file)) {}
+    /// `source`, the text `root` was parsed from, maps places inside strings to the file's
+    /// lines and columns (string_positions); without it they count from the opening quote.
+    Document(const toml::table& root, std::string file, const std::string* source = nullptr)
+        : root_(root), file_(std::move(file)), source_(source) {}
 
     const toml::table& root() const { return root_; }
     const std::string& file() const { return file_; }
@@ -27,6 +35,10 @@ public:
     SourcePos pos_of(const toml::node& node) const;
     /// Position of `key` in `t` (of its value), or of the table if the key is absent.
     SourcePos pos_of(const toml::table& t, const std::string& key) const;
+
+    /// Where each byte of a string's decoded value came from: across the lines of a
+    /// """multi-line""" string, and past escapes (\u0031 is one byte from six characters).
+    StringPositions string_positions(const toml::node& node) const;
 
     /// Rejects keys not in `allowed`: a misspelt key is an error, not silently ignored.
     void allow_only(const toml::table& t, std::initializer_list<const char*> allowed) const;
@@ -44,6 +56,7 @@ public:
 private:
     const toml::table& root_;
     std::string file_;
+    const std::string* source_;
 };
 
 }  // namespace derive::toml_access
