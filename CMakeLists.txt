@@ -48,6 +48,7 @@ if(derive_build_tool)
   pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
   pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
   pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+  pkg_check_modules(UDUNITS REQUIRED IMPORTED_TARGET udunits)  # unit strings of the model file
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   find_package(tomlplusplus REQUIRED)
 endif()

@@ -3,6 +3,8 @@ add_library(derive_lib STATIC
   src/diagnostics.cpp
   src/expression_parser.cpp
   src/toml_access.cpp
+  src/units.cpp
+  src/dimensions.cpp
   src/model.cpp
   src/identifiers.cpp
   src/model_file.cpp
@@ -36,7 +38,7 @@ find_package(Threads REQUIRED)
 target_include_directories(derive_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The one file writer, header-only in the runtime (derive_runtime/atomic_file.hpp); nothing linked.
 target_include_directories(derive_lib PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
-target_link_libraries(derive_lib PUBLIC PkgConfig::GINAC PkgConfig::CLN PkgConfig::URDFDOM Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus
+target_link_libraries(derive_lib PUBLIC PkgConfig::GINAC PkgConfig::CLN PkgConfig::URDFDOM PkgConfig::UDUNITS Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus
                       PRIVATE derive_warnings)
 target_compile_definitions(derive_lib PUBLIC DERIVE_VERSION="${PROJECT_VERSION}")
 

@@ -17,6 +17,7 @@ endfunction()
 
 derive_add_test(test_expression_parser)
 derive_add_test(test_model_file)
+derive_add_test(test_units)
 derive_add_test(test_mechanics)
 derive_add_test(test_paper_check)
 derive_add_test(test_cli)

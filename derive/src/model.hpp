@@ -4,11 +4,13 @@
 #include <ginac/ginac.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "diagnostics.hpp"
 #include "expression_parser.hpp"
+#include "units.hpp"
 
 namespace derive {
 
@@ -18,6 +20,7 @@ struct Coordinate {
     std::string name, unit, description;
     GiNaC::symbol q, dq, ddq;
     SourcePos pos;  // of its declaration
+    std::optional<Dimension> dimension;  // of `unit`; none when a world-form file gives no unit
 };
 
 /// A constant of the model with its default value (SI units).
@@ -26,6 +29,7 @@ struct Parameter {
     double value = 0;
     GiNaC::symbol symbol;
     SourcePos pos;
+    Dimension dimension;  // of `unit`
 };
 
 /// A generalized force u_k that acts on one coordinate (it appears on the right of (3)).
@@ -33,6 +37,7 @@ struct Input {
     std::string name, unit, description;
     std::size_t coordinate = 0;
     GiNaC::symbol symbol;
+    std::optional<Dimension> dimension;  // energy per unit of its coordinate; none when that has no unit
 };
 
 /// One factor of an orientation: a rotation by `angle` about the body's current `axis`.

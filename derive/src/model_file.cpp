@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "dimensions.hpp"
 #include "identifiers.hpp"
 #include "toml_access.hpp"
 #include "urdf_import.hpp"
@@ -37,6 +38,7 @@ public:
         table_ = model_.symbols();
         read_bodies();
         read_potentials();
+        check_dimensions();
         validate_physics();
         return std::move(model_);
     }
@@ -65,9 +67,11 @@ private:
             claim(name, pos, "coordinate");
             claim("d" + name, pos, "velocity of coordinate");
             claim("dd" + name, pos, "acceleration of coordinate");
-            model_.coordinates.push_back({name, doc_.optional_string(c, "unit", "rad"),
-                                          doc_.optional_string(c, "description"), GiNaC::symbol(), GiNaC::symbol(),
-                                          GiNaC::symbol(), pos});
+            model_.coordinates.push_back({name, doc_.optional_string(c, "unit"), doc_.optional_string(c, "description"),
+                                          GiNaC::symbol(), GiNaC::symbol(), GiNaC::symbol(), pos, std::nullopt});
+            if (c.contains("unit"))
+                model_.coordinates.back().dimension =
+                    parse_unit(model_.coordinates.back().unit, doc_.pos_of(c, "unit"), "coordinate '" + name + "' unit");
         }
 
         if (const toml::table* params = doc_.optional_table(doc_.root(), "parameters", "the model")) {
@@ -82,6 +86,7 @@ private:
                 p.pos = doc_.pos_of(t, "value");
                 p.value = doc_.required_number(t, "value", "parameter '" + name + "'");
                 p.unit = doc_.required_string(t, "unit", "parameter '" + name + "'");
+                p.dimension = parse_unit(p.unit, doc_.pos_of(t, "unit"), "parameter '" + name + "' unit");
                 p.description = doc_.optional_string(t, "description");
                 model_.parameters.push_back(p);
             }
@@ -104,6 +109,7 @@ private:
                     throw InputError(doc_.pos_of(t, "coordinate"), "input '" + u.name + "' acts on unknown coordinate '" + on + "'");
                 u.coordinate = static_cast<std::size_t>(it - model_.coordinates.begin());
                 u.unit = doc_.optional_string(t, "unit");
+                if (t.contains("unit")) u.dimension = parse_unit(u.unit, doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
                 u.description = doc_.optional_string(t, "description");
                 model_.inputs.push_back(u);
             }
@@ -360,6 +366,112 @@ private:
         }
     }
 
+    // Units and dimensions (README, "Units"): every field against the dimension its place in the
+    // mechanics gives it, before any derivation, so that a position missing its length factor is
+    // an error at that position. With every input of K and U checked, every term of K and U is in
+    // J (tests/test_units.cpp checks the derived K, U and equations of every model).
+    void check_dimensions() {
+        const Dimension one, kg = Dimension::mass(), m = Dimension::length(), s = Dimension::time();
+        const Dimension inertia = kg * m.pow(2), energy = Dimension::energy();
+        if (model_.tree_form) joint_coordinate_units();
+        input_units();
+        const DimensionAnalysis dims = dimension_analysis(model_);
+        auto check = [&](const GiNaC::ex& e, const toml::node& node, const std::optional<Dimension>& want, const std::string& what) {
+            dims.expect(e, want, doc_.pos_of(node), what);
+        };
+        auto check_vector = [&](const std::array<GiNaC::ex, 3>& v, const toml::table& t, const std::string& key, const Dimension& want,
+                                const std::string& what) {
+            if (const toml::array* a = t.get_as<toml::array>(key))
+                for (std::size_t k = 0; k < 3; ++k) check(v[k], (*a)[k], want, what + "[" + std::to_string(k) + "]");
+        };
+        auto check_inertia = [&](const Body& b, const toml::table& t, const std::string& ctx) {
+            const toml::array* rows = t.get_as<toml::array>("inertia");
+            for (unsigned i = 0; rows && i < 3; ++i)
+                for (unsigned j = 0; j < 3; ++j)
+                    check(b.inertia(i, j), *(*rows)[i].as_array()->get(j), inertia,
+                          ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+        };
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            const toml::table& t = *body_tables_[i];
+            const std::string ctx = "body '" + b.name + "'";
+            if (b.has_mass) check(b.mass, *t.get("mass"), kg, ctx + " mass");
+            check_inertia(b, t, ctx);
+            if (b.in_tree) {
+                check_vector(b.com, t, "com", m, ctx + " com");
+                if (const toml::table* o = t.get_as<toml::table>("origin")) {
+                    check_vector(b.origin_xyz, *o, "xyz", m, ctx + " origin xyz");
+                    check_vector(b.origin_rpy, *o, "rpy", one, ctx + " origin rpy");
+                }
+                const toml::table* j = t.get_as<toml::table>("joint");
+                if (!j || b.joint.type == Joint::Type::fixed) continue;
+                // The axis is normalized: its components are checked to agree, and come out pure numbers.
+                check_vector(b.joint.axis, *j, "axis", one, ctx + " joint axis");
+                const std::optional<Dimension>& q = model_.coordinates[b.joint.coordinate].dimension;
+                const toml::table* limit = j->get_as<toml::table>("limit");
+                for (const auto& [key, e] : b.joint.limits) {
+                    std::optional<Dimension> want = q;
+                    if (q && key == "velocity") want = *q / s;
+                    if (key == "effort") want = generalized_force_dimension(model_, b.joint.coordinate);
+                    check(e, *limit->get(key), want, ctx + " joint limit " + key);
+                }
+                continue;
+            }
+            check_vector(b.position, t, "position", m, ctx + " position");
+            if (const toml::table* r = t.get_as<toml::table>("rotation")) {
+                check(b.axis_inertia, *r->get("inertia"), inertia, ctx + " rotation inertia");
+                check(b.rate, *r->get("rate"), one / s, ctx + " rotation rate");
+            }
+            if (const toml::array* o = t.get_as<toml::array>("orientation"))
+                for (std::size_t k = 0; k < b.orientation.size(); ++k)
+                    check(b.orientation[k].angle, *(*o)[k].as_table()->get("angle"), one,
+                          ctx + " orientation[" + std::to_string(k) + "] angle");
+            if (t.contains("potential")) check(b.potential, *t.get("potential"), energy, ctx + " potential");
+        }
+        if (doc_.root().contains("potential")) check(model_.potential, *doc_.root().get("potential"), energy, "the model's potential");
+        if (model_.has_gravity) check_vector(model_.gravity, doc_.root(), "gravity", m / s.pow(2), "gravity");
+    }
+
+    // A revolute joint turns its coordinate by an angle, a prismatic one moves it by a length: a
+    // coordinate without a unit takes it (rad or m); one with a unit must have that dimension.
+    void joint_coordinate_units() {
+        const toml::array& coords = *doc_.root().get_as<toml::array>("coordinates");
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            if (b.joint.type == Joint::Type::fixed) continue;
+            const bool revolute = b.joint.type == Joint::Type::revolute;
+            const Dimension want = revolute ? Dimension() : Dimension::length();
+            Coordinate& c = model_.coordinates[b.joint.coordinate];
+            if (!c.dimension) {
+                c.unit = revolute ? "rad" : "m";
+                c.dimension = want;
+            } else if (*c.dimension != want) {
+                throw InputError(doc_.pos_of(*coords[b.joint.coordinate].as_table(), "unit"),
+                                 "coordinate '" + c.name + "' unit '" + c.unit + "' is " + c.dimension->describe() + ", but body '" +
+                                     b.name + "' moves it with a " + (revolute ? "revolute" : "prismatic") + " joint (at " +
+                                     b.joint.pos.str() + "), which needs " + (revolute ? "an angle (rad)" : "a length (m)"));
+            }
+        }
+    }
+
+    // An input is a generalized force on its coordinate: energy per unit of it (N for m, N*m for
+    // rad). A unit it does not give is that one.
+    void input_units() {
+        const toml::array* arr = doc_.root().get_as<toml::array>("inputs");
+        for (std::size_t k = 0; k < model_.inputs.size(); ++k) {
+            Input& u = model_.inputs[k];
+            const Coordinate& c = model_.coordinates[u.coordinate];
+            std::optional<Dimension> want = generalized_force_dimension(model_, u.coordinate);
+            if (!want) continue;
+            if (u.dimension && *u.dimension != *want)
+                throw InputError(doc_.pos_of(*(*arr)[k].as_table(), "unit"),
+                                 "input '" + u.name + "' is a generalized force on coordinate '" + c.name + "' (unit '" + c.unit +
+                                     "'), so its unit must be energy per unit of " + c.name + ", " + want->describe() + "; '" + u.unit +
+                                     "' is " + u.dimension->describe());
+            u.dimension = want;
+        }
+    }
+
     double value_of(const GiNaC::ex& e, const SourcePos& pos, const std::string& what) {
         GiNaC::ex v = GiNaC::evalf(e.subs(model_.parameter_values()));
         if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
@@ -379,8 +491,9 @@ private:
 
     void validate_physics() {
         for (const auto& p : model_.parameters) {
-            if ((p.unit == "kg" || p.unit == "m") && !(p.value > 0))
-                throw InputError(p.pos, "parameter '" + p.name + "' is a " + (p.unit == "kg" ? "mass" : "length") +
+            bool mass = p.dimension == Dimension::mass();
+            if ((mass || p.dimension == Dimension::length()) && !(p.value > 0))
+                throw InputError(p.pos, "parameter '" + p.name + "' is a " + (mass ? "mass" : "length") +
                                             " and must be positive, got " + toml_access::format_double(p.value));
         }
         for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
