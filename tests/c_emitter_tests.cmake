@@ -1,5 +1,5 @@
 # The C emitter (issue 12, item 4): every model of derive/models and test models of each kind
-# (world form, tree form unrolled and as loops, a URDF) generated as C99, compiled under strict
+# (world form, tree form unrolled and as loops along a chain and a tree, a URDF) generated as C99, compiled under strict
 # ISO C flags, and compared function by function with the C++ header of the same model.
 enable_language(C)
 
@@ -12,6 +12,7 @@ set(derive_c_models
   ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml      # world form, nq = 3
   ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum_tree.toml # tree with a prismatic joint: recursive
   ${CMAKE_CURRENT_SOURCE_DIR}/data/chain_spatial_12.toml          # recursive, loop form (nq > 8)
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/tree_branched_9.toml           # loop form along a branched tree
   ${CMAKE_CURRENT_SOURCE_DIR}/data/urdf/features.urdf)            # a URDF (as urdf_features: glibc has a features.h)
 set(derive_c_flags -std=c99 -Wall -Wextra -Werror -pedantic)
 

@@ -29,6 +29,8 @@
 #include "rotary_double_pendulum.hpp"
 #include "slider.h"
 #include "slider.hpp"
+#include "tree_branched_9.h"
+#include "tree_branched_9.hpp"
 #include "urdf_features.h"
 #include "urdf_features.hpp"
 
@@ -89,6 +91,7 @@ DERIVE_MODEL_PAIR(cart_double_pendulum, CART_DOUBLE_PENDULUM)
 DERIVE_MODEL_PAIR(cart_double_pendulum_tree, CART_DOUBLE_PENDULUM_TREE)
 DERIVE_MODEL_PAIR(chain_spatial_12, CHAIN_SPATIAL_12)
 DERIVE_MODEL_PAIR(urdf_features, URDF_FEATURES)
+DERIVE_MODEL_PAIR(tree_branched_9, TREE_BRANCHED_9)
 
 namespace {
 
@@ -195,12 +198,47 @@ TEST_CASE("C99 output equals the C++ header: paper, full and tree Furuta models,
     compare<rotary_double_pendulum_pair>("rotary_double_pendulum");
 }
 
-TEST_CASE("C99 output equals the C++ header: world form, prismatic tree, 12-joint loop form, URDF") {
+TEST_CASE("C99 output equals the C++ header: world form, prismatic tree, loop forms along a chain and a tree, URDF") {
     compare<slider_pair>("slider");
     compare<cart_double_pendulum_pair>("cart_double_pendulum");
     compare<cart_double_pendulum_tree_pair>("cart_double_pendulum_tree");
     compare<chain_spatial_12_pair>("chain_spatial_12");
     compare<urdf_features_pair>("urdf_features");
+    compare<tree_branched_9_pair>("tree_branched_9");
+}
+
+TEST_CASE("the C loop form along a branched tree: rhs_jacobian equals central differences of rhs") {
+    // Independent of the comparison with C++ (which prints the same statements): the Jacobian's
+    // LtDL walks tree_parent, and a wrong walk would show here. Central differences with
+    // h = 1e-6 err by O(h^2 f''') + O(eps |f| / h), about 1e-10 of the largest entry; 1e-6 bounds it.
+    tree_branched_9_params p = tree_branched_9_default_params();
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-2, 2);
+    constexpr int nx = TREE_BRANCHED_9_NX, nu = TREE_BRANCHED_9_NU;
+    for (int sample = 0; sample < 5; ++sample) {
+        double x[nx], u[nu], A[nx * nx], B[nx * nu], up[nx], down[nx];
+        for (int i = 0; i < nx; ++i) x[i] = i < nx / 2 ? angle(rng) : rate(rng);
+        for (double& v : u) v = rate(rng);
+        tree_branched_9_rhs_jacobian(&p, x, u, A, B);
+        double worst = 0, scale = 0;
+        const double h = 1e-6;
+        for (int k = 0; k < nx + nu; ++k) {
+            double* v = k < nx ? &x[k] : &u[k - nx];
+            const double keep = *v;
+            *v = keep + h;
+            tree_branched_9_rhs(&p, x, u, up);
+            *v = keep - h;
+            tree_branched_9_rhs(&p, x, u, down);
+            *v = keep;
+            for (int i = 0; i < nx; ++i) {
+                const double exact = k < nx ? A[i + k * nx] : B[i + (k - nx) * nx];
+                scale = std::max(scale, std::fabs(exact));
+                worst = std::max(worst, std::fabs(exact - (up[i] - down[i]) / (2 * h)));
+            }
+        }
+        INFO("sample ", sample, ": largest difference ", worst, " of largest entry ", scale);
+        CHECK(worst <= 1e-6 * scale);
+    }
 }
 
 TEST_CASE("derive generate --c writes identical bytes in two processes, folders and locales") {
