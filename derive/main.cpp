@@ -4,10 +4,12 @@
 #include <ginac/ginac.h>
 
 #include <iostream>
+#include <new>
 
 #include "src/atomic_write.hpp"
 #include "src/commands.hpp"
 #include "src/diagnostics.hpp"
+#include "src/time_budget.hpp"
 
 #ifndef DERIVE_VERSION
 #define DERIVE_VERSION "0.0.0"
@@ -26,6 +28,8 @@ int main(int argc, char** argv) {
                    "Largest expanded world-frame entry of a tree model the symbolic (Lagrangian) forms may build (default 2000)")
         ->check(CLI::PositiveNumber);
     app.add_option("--max-seconds", common.max_seconds, "Time budget of the symbolic (Lagrangian) derivation, in seconds (default 10)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-memory", common.max_memory, "Memory budget of the symbolic (Lagrangian) work, in MiB (default 2048)")
         ->check(CLI::PositiveNumber);
 
     EquationsOptions eq;
@@ -90,6 +94,11 @@ int main(int argc, char** argv) {
         std::cerr << e.what() << "\n";
     } catch (const OutputError& e) {
         std::cerr << "derive: error: " << e.what() << "\n";
+    } catch (const std::bad_alloc&) {
+        // The system ran out before --max-memory was reached (a lower ulimit, a full machine).
+        std::cerr << stage_prefix("derive") << "out of memory"
+                  << (stage_description().empty() ? "" : " while deriving " + stage_description())
+                  << ": free memory or lower --max-memory below what the system allows\n";
     } catch (const std::exception& e) {
         std::cerr << "derive: internal error: " << e.what() << "\n";
     } catch (...) {

@@ -44,8 +44,6 @@ private:
     std::chrono::steady_clock::time_point last_, start_;
 };
 
-/// The symbolic commands end within --max-seconds even inside one long GiNaC call.
-std::string budget_message(const std::string& file, double seconds) { return file + ": error: " + symbolic_budget_message(seconds); }
 
 void emit(const std::string& text, const std::string& output) {
     if (output.empty() || output == "-") {
@@ -59,7 +57,7 @@ void emit(const std::string& text, const std::string& output) {
 }  // namespace
 
 int run_equations(const CommonOptions& common, const EquationsOptions& options) {
-    Watchdog watchdog(common.max_seconds, budget_message(options.model, common.max_seconds));
+    Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
@@ -82,7 +80,7 @@ int run_equations(const CommonOptions& common, const EquationsOptions& options) 
 }
 
 int run_check(const CommonOptions& common, const CheckOptions& options) {
-    Watchdog watchdog(common.max_seconds, budget_message(options.model, common.max_seconds));
+    Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
     StageTimer timer(common.verbose);
     Model model = load_model_file(options.model);
     timer.stage("load model");
@@ -92,6 +90,7 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     timer.stage("load paper");
     PaperDiff diff = diff_against_paper(model, mech, paper);
     timer.stage("diff");
+    note_symbolic_stage({model.file, 0, 0}, "the structural checks");
     std::vector<CheckResult> checks = structural_checks(model, mech);
     timer.stage("structural checks");
     std::string html = options.html.empty() ? std::string() : check_report_html(model, paper, diff, checks);
@@ -154,6 +153,7 @@ GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, 
         throw InputError(model.coordinates[pivot].pos, "the mass matrix is singular or indefinite in the direction of coordinate '" +
                                                            model.coordinates[pivot].name + "': " + where);
     timer.stage("check M");
+    note_symbolic_stage({model.file, 0, 0}, "the generated code (common subexpressions, printing)");
     GeneratedHeader h = generate_header(model, mech, g);
     timer.stage("emit (lagrange)");
     return h;
@@ -208,6 +208,9 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
             }
         }
     } else {
+        // The symbolic path ends within --max-seconds and --max-memory even inside one long
+        // GiNaC call; the recursive one is linear in the tree's size.
+        Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
         header = lagrangian_header(model, g, common.max_terms, common.max_seconds, timer);
         formulation = "lagrange";
     }
@@ -237,7 +240,7 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
 namespace derive {
 
 int run_diff(const CommonOptions& common, const DiffOptions& options) {
-    Watchdog watchdog(common.max_seconds, budget_message(options.model_a + ", " + options.model_b, common.max_seconds));
+    Watchdog watchdog(common.max_seconds, common.max_memory, options.model_a + ", " + options.model_b);
     StageTimer timer(common.verbose);
     Model a = load_model_file(options.model_a);
     Model b = load_model_file(options.model_b);

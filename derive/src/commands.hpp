@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <string>
 
+#include "time_budget.hpp"
+
 namespace derive {
 
 /// Exit statuses, as diff(1): 0 nothing differs, 1 something differs, 2 trouble.
@@ -13,6 +15,7 @@ struct CommonOptions {
     bool verbose = false;  // stage timings on stderr
     std::size_t max_terms = 2000;  // symbolic (Lagrangian) size limit of a tree model's world pose entries
     double max_seconds = 10;       // time budget of the symbolic (Lagrangian) derivation
+    std::size_t max_memory = default_max_memory_mib;  // MiB: memory budget of the symbolic work
 };
 
 struct EquationsOptions {

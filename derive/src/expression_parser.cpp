@@ -62,6 +62,14 @@ public:
     }
 
 private:
+    // Bits of the larger of numerator and denominator (real and imaginary parts alike).
+    static long bits(const GiNaC::numeric& n) {
+        auto of = [](const GiNaC::numeric& r) {
+            return static_cast<long>(std::max(GiNaC::abs(GiNaC::numer(r)).int_length(), GiNaC::abs(GiNaC::denom(r)).int_length()));
+        };
+        return std::max(of(n.real()), of(n.imag()));
+    }
+
     [[noreturn]] void fail(std::size_t at, const std::string& what) const {
         throw InputError(where_(at), what + " in expression \"" + excerpt() + "\"");
     }
@@ -109,11 +117,18 @@ private:
         ~DepthGuard() { --p.depth_; }
     };
 
-    // GiNaC evaluates as it builds; 1/0 or 0^-1 throw here, reported at the operator.
+    // GiNaC evaluates as it builds; 1/0 or 0^-1 throw here, reported at the operator. Exact
+    // numbers stay within max_number_bits: ((2^64)^64)^64 has 262 144 bits, and every later
+    // step of the derivation would carry them (issue 11, item 11).
     template <class F>
     ex guarded(std::size_t at, F&& build) const {
         try {
-            return build();
+            ex e = build();
+            if (GiNaC::is_a<GiNaC::numeric>(e) && bits(GiNaC::ex_to<GiNaC::numeric>(e)) > max_number_bits)
+                fail(at, "number larger than 2^" + std::to_string(max_number_bits) + " (far beyond a double)");
+            return e;
+        } catch (const InputError&) {
+            throw;
         } catch (const GiNaC::pole_error&) {
             fail(at, "division by zero");
         } catch (const std::exception& e) {
@@ -172,6 +187,12 @@ private:
             if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer() &&
                 GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent)) > max_integer_exponent)
                 fail(at, "exponent larger than " + std::to_string(max_integer_exponent));
+            // Before computing it: the size of a numeric power follows from its operands'.
+            if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::is_a<GiNaC::numeric>(exponent) &&
+                GiNaC::ex_to<GiNaC::numeric>(exponent).is_integer() &&
+                static_cast<double>(bits(GiNaC::ex_to<GiNaC::numeric>(base))) *
+                        std::fabs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_double()) > max_number_bits)
+                fail(at, "number larger than 2^" + std::to_string(max_number_bits) + " (far beyond a double)");
             return guarded(at, [&] { return GiNaC::pow(base, exponent); });
         }
         return base;

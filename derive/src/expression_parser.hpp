@@ -27,6 +27,10 @@ inline constexpr double max_expanded_terms = 20000;
 /// Largest integer exponent accepted; a mechanical model needs small powers.
 inline constexpr long max_integer_exponent = 64;
 
+/// Largest exact number (numerator or denominator, in bits) an expression may build: 2^4096 is
+/// far beyond a double (2^1024), so no model needs more.
+inline constexpr long max_number_bits = 4096;
+
 /// Parses `text` (GiNaC syntax: + - * / ^, parentheses, sin cos tan sqrt exp log abs, Pi)
 /// against `symbols` only: an unknown name is an error, never a new symbol. Decimal
 /// literals become exact rationals (0.25 is 1/4) so that symbolic comparisons are exact.

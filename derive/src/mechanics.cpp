@@ -97,7 +97,10 @@ private:
 }  // namespace
 
 Mechanics derive_mechanics(const Model& model, std::size_t max_terms, double max_seconds) {
-    if (model.tree_form) return derive_mechanics_of_world_form(world_form(model, max_terms), max_seconds);
+    if (model.tree_form) {
+        note_symbolic_stage({model.file, 0, 0}, "the world-frame poses of the tree");
+        return derive_mechanics_of_world_form(world_form(model, max_terms), max_seconds);
+    }
     return derive_mechanics_of_world_form(model, max_seconds);
 }
 
@@ -108,6 +111,7 @@ Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds)
     Mechanics m;
     ex K = 0, U = model.potential;
     for (const Body& body : model.bodies) {
+        note_symbolic_stage(body.pos, "the energies of body '" + body.name + "'");
         m.bodies.push_back(body_mechanics(model, body, trig));
         deadline.check(("the energies of body '" + body.name + "'").c_str());
         K += m.bodies.back().K;
@@ -121,6 +125,7 @@ Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds)
     m.Q = matrix(n, 1);
     for (unsigned i = 0; i < n; ++i) {
         const Coordinate& c = model.coordinates[i];
+        note_symbolic_stage(c.pos, "the equation of motion of " + c.name);
         m.euler_lagrange(i, 0) = trig.canonical(time_derivative(model, m.L.diff(c.dq)) - m.L.diff(c.q));
         deadline.check(("the equation of motion of " + c.name).c_str());
     }
@@ -139,6 +144,7 @@ Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds)
         m.h(i, 0) = trig.canonical(m.euler_lagrange(i, 0).subs(no_acceleration));
     }
 
+    note_symbolic_stage({model.file, 0, 0}, "the mass matrix, the Coriolis matrix and gravity");
     m.C = matrix(n, n);
     for (unsigned k = 0; k < n; ++k)
         for (unsigned j = 0; j < n; ++j) {

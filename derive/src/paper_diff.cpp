@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "structural_checks.hpp"
+#include "time_budget.hpp"
 
 namespace derive {
 
@@ -55,6 +56,7 @@ PaperDiff diff_against_paper(const Model& model, const Mechanics& mech, const Pa
     out.paper = paper.file;
     out.not_checked = paper.not_checked;
     for (const PaperEquation& eq : paper.equations) {
+        note_symbolic_stage(eq.pos, "the comparison of equation (" + eq.number + ") with the derivation");
         EquationDiff d;
         d.number = eq.number;
         d.quantity = eq.quantity;

@@ -23,6 +23,45 @@ std::string symbolic_budget_message(double seconds, const std::string& stage) {
            " (its size grows as 2^joints): derive generate uses the recursive formulation for tree-form models; or raise --max-seconds";
 }
 
+namespace {
+
+std::mutex stage_mutex;
+SourcePos stage_where;
+std::string stage_what;
+
+std::size_t resident_mib() {
+    std::FILE* f = std::fopen("/proc/self/statm", "r");
+    if (!f) return 0;
+    unsigned long size = 0, resident = 0;
+    int n = std::fscanf(f, "%lu %lu", &size, &resident);
+    std::fclose(f);
+    if (n != 2) return 0;
+    return static_cast<std::size_t>(resident) * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) >> 20;
+}
+
+}  // namespace
+
+void note_symbolic_stage(const SourcePos& where, const std::string& what) {
+    std::lock_guard<std::mutex> lock(stage_mutex);
+    stage_where = where;
+    stage_what = what;
+}
+
+std::string stage_prefix(const std::string& fallback) {
+    std::lock_guard<std::mutex> lock(stage_mutex);
+    return (stage_where.file.empty() ? fallback : stage_where.str()) + ": error: ";
+}
+
+std::string stage_description() {
+    std::lock_guard<std::mutex> lock(stage_mutex);
+    return stage_what;
+}
+
+std::string memory_budget_message(std::size_t mib, const std::string& stage) {
+    return "the symbolic (Lagrangian) derivation of this model passed its memory budget of " + std::to_string(mib) + " MiB" +
+           (stage.empty() ? "" : " while deriving " + stage) + ": raise --max-memory";
+}
+
 struct Watchdog::State {
     std::mutex m;
     std::condition_variable cv;
@@ -30,15 +69,25 @@ struct Watchdog::State {
     std::thread thread;
 };
 
-Watchdog::Watchdog(double seconds, std::string message) : state_(new State) {
-    if (seconds <= 0) return;
+Watchdog::Watchdog(double seconds, std::size_t max_mib, std::string file) : state_(new State) {
+    if (seconds <= 0 && max_mib == 0) return;
     State* s = state_;
-    s->thread = std::thread([s, seconds, message = std::move(message)] {
+    s->thread = std::thread([s, seconds, max_mib, file = std::move(file)] {
+        // Memory is sampled every 20 ms: GiNaC allocates at most a few hundred MiB/s, so the
+        // overshoot past the budget stays small.
+        const auto start = std::chrono::steady_clock::now();
         std::unique_lock<std::mutex> lock(s->m);
-        if (s->cv.wait_for(lock, std::chrono::duration<double>(seconds), [s] { return s->disarmed; })) return;
-        std::fprintf(stderr, "%s\n", message.c_str());
-        std::fflush(stderr);
-        std::_Exit(2);
+        for (;;) {
+            if (s->cv.wait_for(lock, std::chrono::milliseconds(20), [s] { return s->disarmed; })) return;
+            std::string message;
+            double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (seconds > 0 && spent > seconds) message = symbolic_budget_message(seconds, stage_description());
+            else if (max_mib > 0 && resident_mib() > max_mib) message = memory_budget_message(max_mib, stage_description());
+            if (message.empty()) continue;
+            std::fprintf(stderr, "%s%s\n", stage_prefix(file).c_str(), message.c_str());
+            std::fflush(stderr);
+            std::_Exit(2);
+        }
     });
 }
 
