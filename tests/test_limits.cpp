@@ -92,7 +92,7 @@ TEST_CASE("runaway symbolic work ends within --max-seconds, naming the stage and
                       "", "time budget of 1 s");
     }
     // equations finishes this one (1.8 s here); generate's emission is what runs away.
-    expect_budget("tangent", model_with("tangent", {"theta0", "theta1"}, "\"0.01*tan(theta0+theta1)\", \"l*sin(theta0)\", \"l*cos(theta1)\""),
+    expect_budget("tangent", model_with("tangent", {"theta0", "theta1"}, "\"0.01*l*tan(theta0+theta1)\", \"l*sin(theta0)\", \"l*cos(theta1)\""),
                   "generate", "--max-seconds 1", "", "time budget of 1 s while deriving");
 }
 
