@@ -82,7 +82,8 @@ std::string Dimension::describe() const {
 
 namespace {
 
-/// The unit database, read once on first use and freed at exit (LeakSanitizer stays quiet).
+/// The unit database, read once on first use and freed at exit: LeakSanitizer finds nothing
+/// (valgrind calls 2 kB of UDUNITS' prefix tables "possibly lost" after ut_free_system).
 /// UDUNITS-2's parser keeps global state, so every use holds `mutex`.
 class UnitSystem {
 public:
