@@ -2,6 +2,7 @@
 add_library(derive_lib STATIC
   src/diagnostics.cpp
   src/expression_parser.cpp
+  src/real_constants.cpp
   src/toml_access.cpp
   src/units.cpp
   src/dimensions.cpp

@@ -53,6 +53,20 @@ if(CLANGXX)
   add_test(NAME "generated headers compile clean with clang++" COMMAND ${CLANGXX} ${strict_flags} ${CMAKE_CURRENT_SOURCE_DIR}/generated_warnings.cpp)
 endif()
 
+# Issue 11: new models against hand derivations (through their generated headers too), and a
+# compile corpus of every function and operator the parser accepts, under strict warnings.
+derive_add_test(test_new_models)
+target_include_directories(test_new_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(model spring_pendulum slider_crank polar_point_mass spherical_pendulum bead_on_curve corpus_functions corpus_operators)
+  derive_generate(TARGET test_new_models MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/${model}.toml)
+endforeach()
+set(new_models_flags -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Werror
+    -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_CURRENT_BINARY_DIR}/derive_generated/test_new_models)
+add_test(NAME "new models and the compile corpus compile clean with g++" COMMAND g++ ${new_models_flags} ${CMAKE_CURRENT_SOURCE_DIR}/new_models_warnings.cpp)
+if(CLANGXX)
+  add_test(NAME "new models and the compile corpus compile clean with clang++" COMMAND ${CLANGXX} ${new_models_flags} ${CMAKE_CURRENT_SOURCE_DIR}/new_models_warnings.cpp)
+endif()
+
 # The recursive formulation (issue 9): against the Lagrangian one, tree against world form,
 # generated code against exact derivatives, and a 12-joint chain against MuJoCo.
 derive_add_test(test_recursive)

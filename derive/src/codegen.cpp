@@ -1,6 +1,7 @@
 // Builds the language-neutral functions of a model (CSE'd Lagrangian blocks or recursive programs), then emits them.
 #include "codegen.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "cse.hpp"
 #include "emitters.hpp"
 #include "model.hpp"
+#include "printer.hpp"
 #include "recursive_dynamics.hpp"
 
 namespace derive {
@@ -61,6 +63,103 @@ OpCount program_ops(const Program& program) {
     return ops;
 }
 
+/// Every power of a sum, 1/(2 a l sin q - a² - l²) or sqrt(a² + l² - 2 a l sin q), as a power
+/// of a symbol that stands for the sum: GiNaC chooses the sign of a sum under an integer power
+/// by its hash order, which changes from process to process, so that the same values had
+/// different nodes for CSE to share (and 1/f · sqrt(f) combined or not) in different runs
+/// (issue 11). A sum takes the sign it has under a fractional power (which GiNaC leaves
+/// alone), else its printed sign; sums are named in printed order.
+class SumSymbols {
+public:
+    SumSymbols(std::string prefix, const std::set<ex, GiNaC::ex_is_less>& keep) : prefix_(std::move(prefix)), keep_(keep) {}
+
+    /// Call on every value before replace(): the sums under fractional powers fix their signs.
+    void see(const ex& e) {
+        if (is_power_of_sum(e) && !GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) under_root_.insert(stable_print(e.op(0)));
+        for (std::size_t i = 0; i < e.nops(); ++i) see(e.op(i));
+    }
+
+    ex replace(const ex& e) {
+        if (e.nops() == 0) return e;
+        struct Recurse : GiNaC::map_function {
+            SumSymbols& self;
+            explicit Recurse(SumSymbols& s) : self(s) {}
+            ex operator()(const ex& x) override { return self.replace(x); }
+        } recurse(*this);
+        ex r = e.map(recurse);
+        if (!is_power_of_sum(e)) return r;
+        for (const ex& s : keep_)
+            if (e.has(s)) return r;  // defined later in the body: left as it is
+        ex base = r.op(0);
+        if (!GiNaC::is_a<GiNaC::add>(base)) return r;
+        const GiNaC::numeric& k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+        const std::string text = stable_print(e.op(0));
+        bool negated = false;
+        if (k.is_integer() && !under_root_.count(text))
+            negated = under_root_.count(stable_print(-e.op(0))) ? true : prints_negated(e.op(0));
+        ex sum = negated ? ex(-base) : base;
+        std::string key = negated ? stable_print(-e.op(0)) : text;
+        auto it = by_key_.find(key);
+        if (it == by_key_.end()) it = by_key_.emplace(key, std::make_pair(GiNaC::symbol("sum" + std::to_string(by_key_.size())), sum)).first;
+        return (negated && k.is_odd() ? -1 : 1) * GiNaC::pow(it->second.first, k);
+    }
+
+    /// The sums, named prefix + "s" + i in printed order; `values` are renamed to match.
+    std::vector<Assignment> definitions(std::vector<ex>& values) const {
+        GiNaC::exmap rename;
+        std::vector<Assignment> out;
+        for (const auto& [key, named] : by_key_) {
+            GiNaC::symbol s(prefix_ + "s" + std::to_string(out.size()));
+            rename[named.first] = s;
+            out.push_back({s, named.second});
+        }
+        for (auto& a : out) a.value = a.value.subs(rename);
+        for (auto& v : values) v = v.subs(rename);
+        return out;
+    }
+
+private:
+    static bool is_power_of_sum(const ex& e) {
+        return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::add>(e.op(0)) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+               GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_rational();
+    }
+
+    std::string prefix_;
+    const std::set<ex, GiNaC::ex_is_less>& keep_;
+    std::set<std::string> under_root_;
+    std::map<std::string, std::pair<GiNaC::symbol, ex>> by_key_;
+};
+
+// Temporaries and sum definitions in an order where each follows what it reads; among the
+// ready ones, the first in `items`.
+std::vector<Assignment> in_dependency_order(const std::vector<Assignment>& items) {
+    std::map<std::string, std::size_t> index;
+    for (std::size_t i = 0; i < items.size(); ++i) index[items[i].name.get_name()] = i;
+    std::vector<std::size_t> waiting(items.size(), 0);
+    std::vector<std::vector<std::size_t>> readers(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        std::set<std::size_t> reads;
+        for (auto it = items[i].value.preorder_begin(); it != items[i].value.preorder_end(); ++it)
+            if (GiNaC::is_a<GiNaC::symbol>(*it))
+                if (auto j = index.find(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()); j != index.end()) reads.insert(j->second);
+        waiting[i] = reads.size();
+        for (std::size_t j : reads) readers[j].push_back(i);
+    }
+    std::set<std::size_t> ready;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        if (waiting[i] == 0) ready.insert(i);
+    std::vector<Assignment> out;
+    while (!ready.empty()) {
+        std::size_t i = *ready.begin();
+        ready.erase(ready.begin());
+        out.push_back(items[i]);
+        for (std::size_t r : readers[i])
+            if (--waiting[r] == 0) ready.insert(r);
+    }
+    if (out.size() != items.size()) throw std::logic_error("codegen: temporaries that read each other in a cycle");
+    return out;
+}
+
 /// A function body under construction, with the operation counts of what it emits.
 class Body {
 public:
@@ -84,7 +183,20 @@ public:
             for (std::size_t i = 0; i < late.size(); ++i) assign(late[i], values[early.size() + i]);
             return;
         }
-        CseResult r = eliminate_common_subexpressions(values, "t" + std::to_string(blocks_++) + "_");
+        const std::string prefix = "t" + std::to_string(blocks_++) + "_";
+        SumSymbols sums(prefix, defined_late);
+        for (const ex& v : values) sums.see(v);
+        for (ex& v : values) v = sums.replace(v);
+        std::vector<Assignment> sum_definitions = sums.definitions(values);
+        std::vector<ex> all;  // the sums' definitions, then the targets: one CSE over both
+        for (const auto& d : sum_definitions) all.push_back(d.value);
+        all.insert(all.end(), values.begin(), values.end());
+        CseResult r = eliminate_common_subexpressions(all, prefix);
+        std::vector<Assignment> items;
+        for (std::size_t i = 0; i < sum_definitions.size(); ++i) items.push_back({sum_definitions[i].name, r.outputs[i]});
+        items.insert(items.end(), r.temporaries.begin(), r.temporaries.end());
+        r.outputs.erase(r.outputs.begin(), r.outputs.begin() + static_cast<std::ptrdiff_t>(sum_definitions.size()));
+        if (!sum_definitions.empty()) r.temporaries = in_dependency_order(items);
         auto is_late = [&](const ex& v) {
             for (const ex& s : defined_late)
                 if (v.has(s)) return true;
@@ -119,6 +231,26 @@ public:
     const OpCount& before() const { return before_; }
     const OpCount& after() const { return after_; }
     std::vector<CodeStatement>& statements() { return statements_; }
+
+    /// Drops every local that no later statement reads (issue 11: rhs_jacobian declared every
+    /// x_i of the solve, and -Wunused-variable failed the header whenever the Jacobian needs
+    /// only some of them, as for a polar point mass); stores and returns always stay.
+    void drop_dead_locals() {
+        std::set<ex, GiNaC::ex_is_less> needed;
+        std::vector<CodeStatement> live;
+        OpCount ops;
+        for (std::size_t i = statements_.size(); i-- > 0;) {
+            CodeStatement& st = statements_[i];
+            if (st.kind == CodeStatement::Kind::local && !needed.count(st.symbol)) continue;
+            for (auto it = st.value.preorder_begin(); it != st.value.preorder_end(); ++it)
+                if (GiNaC::is_a<GiNaC::symbol>(*it)) needed.insert(*it);
+            ops += count_operations(st.value);
+            live.push_back(std::move(st));
+        }
+        std::reverse(live.begin(), live.end());
+        statements_ = std::move(live);
+        after_ = ops;
+    }
 
 private:
     void assign(Target target, const ex& value) {
@@ -487,6 +619,7 @@ private:
 
     /// A Lagrangian function from its body: the inputs are the renamed symbols of `names`.
     void finish(FunctionCode f, Body& body, const CodeNames& names) {
+        body.drop_dead_locals();
         f.inputs = names.slots();
         f.statements = std::move(body.statements());
         add(std::move(f), body.before(), body.after());

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <functional>
 
+#include "real_constants.hpp"
+
 namespace derive {
 namespace {
 
@@ -26,8 +28,8 @@ const std::map<std::string, std::function<ex(const ex&)>>& unary_functions() {
 
 class Parser {
 public:
-    Parser(const std::string& text, const SymbolTable& symbols, std::function<SourcePos(std::size_t)> where)
-        : text_(text), symbols_(symbols), where_(std::move(where)) {}
+    Parser(const std::string& text, const SymbolTable& symbols, std::function<SourcePos(std::size_t)> where, const RefusedNames& refused)
+        : text_(text), symbols_(symbols), refused_(refused), where_(std::move(where)) {}
 
     ex parse() {
         skip_space();
@@ -120,13 +122,15 @@ private:
     // GiNaC evaluates as it builds; 1/0 or 0^-1 throw here, reported at the operator. Exact
     // numbers stay within max_number_bits: ((2^64)^64)^64 has 262 144 bits, and every later
     // step of the derivation would carry them (issue 11, item 11).
+    // sqrt(-1) becomes I, and a constant may leave the range of a double: both are reported
+    // at the operator or function that makes them (issue 11, item 10).
     template <class F>
     ex guarded(std::size_t at, F&& build) const {
+        ex result;
         try {
-            ex e = build();
-            if (GiNaC::is_a<GiNaC::numeric>(e) && bits(GiNaC::ex_to<GiNaC::numeric>(e)) > max_number_bits)
+            result = build();
+            if (GiNaC::is_a<GiNaC::numeric>(result) && bits(GiNaC::ex_to<GiNaC::numeric>(result)) > max_number_bits)
                 fail(at, "number larger than 2^" + std::to_string(max_number_bits) + " (far beyond a double)");
-            return e;
         } catch (const InputError&) {
             throw;
         } catch (const GiNaC::pole_error&) {
@@ -134,6 +138,8 @@ private:
         } catch (const std::exception& e) {
             fail(at, std::string("cannot evaluate: ") + e.what());
         }
+        if (auto why = unrepresentable_constant(result)) fail(at, *why);
+        return result;
     }
 
     ex sum() {
@@ -245,6 +251,7 @@ private:
         long shift = exponent - decimals;
         GiNaC::numeric ten(10);
         value *= GiNaC::pow(ten, GiNaC::numeric(shift));
+        if (auto why = unrepresentable_constant(value)) fail(begin, *why);
         return value;
     }
 
@@ -263,13 +270,17 @@ private:
             return guarded(begin, [&] { return f->second(arg); });
         }
         auto s = symbols_.find(name);
-        if (s != symbols_.end()) return s->second;
+        if (s != symbols_.end()) {
+            if (auto r = refused_.find(name); r != refused_.end()) fail(begin, r->second);
+            return s->second;
+        }
         if (name == "Pi") return GiNaC::Pi;
         fail(begin, "unknown symbol '" + name + "'");
     }
 
     const std::string& text_;
     const SymbolTable& symbols_;
+    const RefusedNames& refused_;
     std::function<SourcePos(std::size_t)> where_;
     std::size_t pos_ = 0;
     int depth_ = 0;
@@ -277,13 +288,14 @@ private:
 
 }  // namespace
 
-GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols, const SourcePos& start) {
-    return Parser(text, symbols, [start](std::size_t at) { return start.shifted(static_cast<int>(at)); }).parse();
+GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols, const SourcePos& start,
+                           const RefusedNames& refused) {
+    return Parser(text, symbols, [start](std::size_t at) { return start.shifted(static_cast<int>(at)); }, refused).parse();
 }
 
 GiNaC::ex parse_expression(const std::string& text, const SymbolTable& symbols,
-                           const std::function<SourcePos(std::size_t)>& where) {
-    return Parser(text, symbols, where).parse();
+                           const std::function<SourcePos(std::size_t)>& where, const RefusedNames& refused) {
+    return Parser(text, symbols, where, refused).parse();
 }
 
 }  // namespace derive

@@ -19,7 +19,7 @@ ex time_derivative(const Model& model, const ex& e) {
 }
 
 TrigCanonical trig_canonical_for(const Model& model) {
-    std::vector<GiNaC::symbol> angles;
+    std::vector<GiNaC::ex> angles;
     for (const auto& c : model.coordinates) angles.push_back(c.q);
     return TrigCanonical(angles);
 }

@@ -15,10 +15,12 @@
 namespace derive {
 
 /// A generalized coordinate q_i with its velocity and acceleration symbols.
-/// In expressions they are written NAME, dNAME and ddNAME.
+/// In expressions they are written NAME, dNAME and ddNAME. Every symbol of a model is real
+/// (GiNaC::realsymbol): d|x|/dx is then x/|x|, with no conjugate() the generated C++ lacks.
+/// Copy them as GiNaC::ex, never into a GiNaC::symbol (which slices off the domain).
 struct Coordinate {
     std::string name, unit, description;
-    GiNaC::symbol q, dq, ddq;
+    GiNaC::realsymbol q, dq, ddq;
     SourcePos pos;  // of its declaration
     std::optional<Dimension> dimension;  // of `unit`; none when a world-form file gives no unit
 };
@@ -27,7 +29,7 @@ struct Coordinate {
 struct Parameter {
     std::string name, unit, description;
     double value = 0;
-    GiNaC::symbol symbol;
+    GiNaC::realsymbol symbol;
     SourcePos pos;
     Dimension dimension;  // of `unit`
 };
@@ -36,7 +38,7 @@ struct Parameter {
 struct Input {
     std::string name, unit, description;
     std::size_t coordinate = 0;
-    GiNaC::symbol symbol;
+    GiNaC::realsymbol symbol;
     std::optional<Dimension> dimension;  // energy per unit of its coordinate; none when that has no unit
 };
 

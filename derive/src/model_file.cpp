@@ -36,6 +36,7 @@ public:
         model_.description = doc_.optional_string(doc_.root(), "description");
         declare_names();
         table_ = model_.symbols();
+        refuse_outside_configuration();
         read_bodies();
         read_potentials();
         check_dimensions();
@@ -68,7 +69,7 @@ private:
             claim("d" + name, pos, "velocity of coordinate");
             claim("dd" + name, pos, "acceleration of coordinate");
             model_.coordinates.push_back({name, doc_.optional_string(c, "unit"), doc_.optional_string(c, "description"),
-                                          GiNaC::symbol(), GiNaC::symbol(), GiNaC::symbol(), pos, std::nullopt});
+                                          GiNaC::realsymbol(), GiNaC::realsymbol(), GiNaC::realsymbol(), pos, std::nullopt});
             if (c.contains("unit"))
                 model_.coordinates.back().dimension =
                     parse_unit(model_.coordinates.back().unit, doc_.pos_of(c, "unit"), "coordinate '" + name + "' unit");
@@ -116,32 +117,58 @@ private:
         }
         // Inputs keep the file's order, as coordinates do: u is a vector of the generated API.
 
-        for (auto& c : model_.coordinates) c.q = GiNaC::symbol(c.name, tex_name(c.name, 0));
-        for (auto& c : model_.coordinates) c.dq = GiNaC::symbol("d" + c.name, tex_name(c.name, 1));
-        for (auto& c : model_.coordinates) c.ddq = GiNaC::symbol("dd" + c.name, tex_name(c.name, 2));
-        for (auto& p : model_.parameters) p.symbol = GiNaC::symbol(p.name, tex_name(p.name, 0));
-        for (auto& u : model_.inputs) u.symbol = GiNaC::symbol(u.name, tex_name(u.name, 0));
+        for (auto& c : model_.coordinates) c.q = GiNaC::realsymbol(c.name, tex_name(c.name, 0));
+        for (auto& c : model_.coordinates) c.dq = GiNaC::realsymbol("d" + c.name, tex_name(c.name, 1));
+        for (auto& c : model_.coordinates) c.ddq = GiNaC::realsymbol("dd" + c.name, tex_name(c.name, 2));
+        for (auto& p : model_.parameters) p.symbol = GiNaC::realsymbol(p.name, tex_name(p.name, 0));
+        for (auto& u : model_.inputs) u.symbol = GiNaC::realsymbol(u.name, tex_name(u.name, 0));
     }
 
-    GiNaC::ex expression(const toml::table& t, const std::string& key, const std::string& context) {
+    // What may appear where (issue 11): positions, orientation angles, potentials and gravity
+    // are functions of q and the parameters; a rate may hold q and q̇. Anything else is an
+    // error at the name, saying why, not a derivation that fails later or a header that
+    // reads a velocity or an input it is not given.
+    void refuse_outside_configuration() {
+        const std::string position = "a position or orientation depends on the coordinates and parameters only";
+        const std::string potential = "a potential is U(q), a function of the coordinates and parameters only";
+        for (const auto& c : model_.coordinates) {
+            const std::string v = "'d" + c.name + "' is the velocity of coordinate '" + c.name + "': ";
+            const std::string a = "'dd" + c.name + "' is the acceleration of coordinate '" + c.name + "': ";
+            in_position_["d" + c.name] = v + position;
+            in_position_["dd" + c.name] = a + position;
+            in_potential_["d" + c.name] = v + potential + " (a force that depends on velocity is no potential)";
+            in_potential_["dd" + c.name] = a + potential;
+            in_rate_["dd" + c.name] = a + "a rate depends on the coordinates, their velocities and the parameters only";
+        }
+        for (const auto& u : model_.inputs) {
+            const std::string why = "'" + u.name + "' is an input, a generalized force on coordinate '" +
+                                    model_.coordinates[u.coordinate].name + "': ";
+            in_position_[u.name] = why + position;
+            in_potential_[u.name] = why + potential;
+            in_rate_[u.name] = why + "a rate depends on the coordinates, their velocities and the parameters only";
+        }
+    }
+
+    GiNaC::ex expression(const toml::table& t, const std::string& key, const std::string& context, const RefusedNames& refused = {}) {
         const toml::node* node = t.get(key);
         if (!node) throw InputError(doc_.pos_of(t), context + " is missing '" + key + "'");
-        return expression(*node, context + " '" + key + "'");
+        return expression(*node, context + " '" + key + "'", refused);
     }
 
-    GiNaC::ex expression(const toml::node& node, const std::string& context) {
+    GiNaC::ex expression(const toml::node& node, const std::string& context, const RefusedNames& refused = {}) {
         SourcePos pos = doc_.pos_of(node);
         if (node.is_integer() || node.is_floating_point()) return GiNaC::numeric(doc_.finite_number(node, context));
         const auto* s = node.as_string();
         if (!s) throw InputError(pos, context + " must be an expression in a string, not " + toml_access::type_name(node));
-        return parse_expression(s->get(), table_, doc_.string_positions(node));
+        return parse_expression(s->get(), table_, doc_.string_positions(node), refused);
     }
 
-    std::array<GiNaC::ex, 3> vector3(const toml::table& t, const std::string& key, const std::string& context) {
+    std::array<GiNaC::ex, 3> vector3(const toml::table& t, const std::string& key, const std::string& context,
+                                     const RefusedNames& refused = {}) {
         const toml::array& a = doc_.required_array(t, key, context);
         if (a.size() != 3) throw InputError(doc_.pos_of(a), context + " '" + key + "' must have 3 components, not " + std::to_string(a.size()));
-        return {expression(a[0], context + " " + key + "[0]"), expression(a[1], context + " " + key + "[1]"),
-                expression(a[2], context + " " + key + "[2]")};
+        return {expression(a[0], context + " " + key + "[0]", refused), expression(a[1], context + " " + key + "[1]", refused),
+                expression(a[2], context + " " + key + "[2]", refused)};
     }
 
     void read_bodies() {
@@ -167,7 +194,7 @@ private:
                 throw InputError(b.pos, ctx + " needs both 'mass' and 'position' (of its centre of mass), or neither");
             if (b.has_mass) {
                 b.mass = expression(t, "mass", ctx);
-                b.position = vector3(t, "position", ctx);
+                b.position = vector3(t, "position", ctx, in_position_);
             }
             if (t.contains("rotation") && (t.contains("orientation") || t.contains("inertia")))
                 throw InputError(doc_.pos_of(t, "rotation"),
@@ -177,11 +204,11 @@ private:
                 doc_.allow_only(r, {"inertia", "rate"});
                 b.rotation = Body::Rotation::scalar;
                 b.axis_inertia = expression(r, "inertia", ctx + " rotation");
-                b.rate = expression(r, "rate", ctx + " rotation");
+                b.rate = expression(r, "rate", ctx + " rotation", in_rate_);
             } else if (t.contains("orientation") || t.contains("inertia")) {
                 read_tensor_rotation(t, b, ctx);
             }
-            if (t.contains("potential")) b.potential = expression(t, "potential", ctx);
+            if (t.contains("potential")) b.potential = expression(t, "potential", ctx, in_potential_);
             if (!b.has_mass && b.rotation == Body::Rotation::none)
                 throw InputError(b.pos, ctx + " has neither mass and position nor rotational inertia: it adds no kinetic energy");
             model_.bodies.push_back(std::move(b));
@@ -353,16 +380,16 @@ private:
             std::string axis = doc_.required_string(r, "axis", ctx + " orientation factor");
             if (axis != "x" && axis != "y" && axis != "z")
                 throw InputError(doc_.pos_of(r, "axis"), ctx + " orientation axis must be \"x\", \"y\" or \"z\", not \"" + axis + "\"");
-            b.orientation.push_back({axis[0], expression(r, "angle", ctx + " orientation factor")});
+            b.orientation.push_back({axis[0], expression(r, "angle", ctx + " orientation factor", in_position_)});
         }
         read_inertia(t, b, ctx);
     }
 
     void read_potentials() {
-        if (doc_.root().contains("potential")) model_.potential = expression(doc_.root(), "potential", "the model");
+        if (doc_.root().contains("potential")) model_.potential = expression(doc_.root(), "potential", "the model", in_potential_);
         if (doc_.root().contains("gravity")) {
             model_.has_gravity = true;
-            model_.gravity = vector3(doc_.root(), "gravity", "the model");
+            model_.gravity = vector3(doc_.root(), "gravity", "the model", in_potential_);
         }
     }
 
@@ -586,6 +613,7 @@ private:
     toml_access::Document doc_;
     Model model_;
     SymbolTable table_;
+    RefusedNames in_position_, in_potential_, in_rate_;  // see refuse_outside_configuration()
     std::map<std::string, SourcePos> claimed_;
     std::vector<const toml::table*> body_tables_;
 };

@@ -48,8 +48,8 @@ std::vector<double> RecursiveFunction::operator()(const VectorXd& q, const Vecto
     return eval_.run(in);
 }
 
-std::vector<GiNaC::symbol> RecursiveFunction::inputs(const Model& m) {
-    std::vector<GiNaC::symbol> s;
+std::vector<GiNaC::ex> RecursiveFunction::inputs(const Model& m) {
+    std::vector<GiNaC::ex> s;
     for (const auto& c : m.coordinates) s.push_back(c.q);
     for (const auto& c : m.coordinates) s.push_back(c.dq);
     for (const auto& c : m.coordinates) s.push_back(c.ddq);

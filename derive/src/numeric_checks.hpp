@@ -23,7 +23,7 @@ public:
                                    const Eigen::VectorXd& sdq = Eigen::VectorXd()) const;
 
 private:
-    static std::vector<GiNaC::symbol> inputs(const Model& m);
+    static std::vector<GiNaC::ex> inputs(const Model& m);
     const Model& model_;
     ProgramEvaluator eval_;
 };

@@ -96,6 +96,13 @@ private:
         return plain_->print(e).text;
     }
 
+    // The key of base^exponent printed as is (a power that GiNaC would not build: a negated sum).
+    std::string power_key(const ex& base, const ex& exponent) {
+        if (style_.syntax == Syntax::ginac) return print_power(base, exponent).text;
+        PrintStyle plain;
+        return Printer(plain).print_power(base, exponent).text;
+    }
+
     Printed print_numeric(const numeric& n) {
         bool negative = n.is_negative();
         numeric a = negative ? numeric(-n) : n;
@@ -134,17 +141,57 @@ private:
         return {out, 0};
     }
 
+public:
+    // GiNaC gives a sum that is a factor, or the base of an integer power, the sign that makes
+    // its first term in GiNaC's order positive, and that order follows hash values that change
+    // from process to process (issue 11: 1/(sin² q - 2) in one run, -1/(2 - sin² q) in the
+    // next). Printed, such a sum takes the sign that makes its first term in key order
+    // positive, and its sign moves out: true when that needs the sum negated.
+    bool negate_sum(const ex& sum) {
+        std::string first;
+        bool negative = false;
+        for (std::size_t i = 0; i < sum.nops(); ++i) {
+            std::string t = key(sum.op(i));
+            bool minus = !t.empty() && t[0] == '-';
+            if (minus) t.erase(0, 1);
+            if (i == 0 || t < first) {
+                first = t;
+                negative = minus;
+            }
+        }
+        return negative;
+    }
+
+private:
+    static bool is_integer_power_of_sum(const ex& f) {
+        return GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::add>(f.op(0)) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+               GiNaC::ex_to<numeric>(f.op(1)).is_integer();
+    }
+
     Printed print_mul(const ex& e) {
         numeric coeff = 1;
         std::vector<std::pair<std::string, std::string>> numer, denom;  // (key, text)
         for (std::size_t i = 0; i < e.nops(); ++i) {
             ex f = e.op(i);
+            if (GiNaC::is_a<GiNaC::add>(f) && negate_sum(f)) {
+                f = -f;  // a sum again: GiNaC distributes the -1 over its terms
+                coeff = -coeff;
+            }
+            // An odd power of a negated sum moves its sign out; the base is printed negated.
+            bool negated_base = is_integer_power_of_sum(f) && negate_sum(f.op(0));
+            if (negated_base && GiNaC::ex_to<numeric>(f.op(1)).is_odd()) coeff = -coeff;
             if (GiNaC::is_a<GiNaC::numeric>(f)) {
                 coeff *= GiNaC::ex_to<numeric>(f);
             } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
                        GiNaC::ex_to<numeric>(f.op(1)).is_negative()) {
-                ex inverse = GiNaC::pow(f.op(0), -f.op(1));
-                denom.emplace_back(key(inverse), wrap(print(inverse), style_.syntax == Syntax::latex ? 0 : 2));
+                if (negated_base) {
+                    denom.emplace_back(power_key(-f.op(0), -f.op(1)), wrap(print_power(-f.op(0), -f.op(1)), style_.syntax == Syntax::latex ? 0 : 2));
+                } else {
+                    ex inverse = GiNaC::pow(f.op(0), -f.op(1));
+                    denom.emplace_back(key(inverse), wrap(print(inverse), style_.syntax == Syntax::latex ? 0 : 2));
+                }
+            } else if (negated_base) {
+                numer.emplace_back(power_key(-f.op(0), f.op(1)), wrap(print_power(-f.op(0), f.op(1)), 1));
             } else {
                 numer.emplace_back(key(f), wrap(print(f), 1));
             }
@@ -180,6 +227,13 @@ private:
     }
 
     Printed print_power(const ex& base, const ex& exponent) {
+        if (exponent.is_equal(1)) return print(base);  // a negated base's x^-1, inverted by print_mul
+        if (GiNaC::is_a<GiNaC::add>(base) && GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_integer() &&
+            negate_sum(base)) {
+            Printed p = print_power(-base, exponent);  // the negated sum does not need negating again
+            if (!GiNaC::ex_to<numeric>(exponent).is_odd()) return p;
+            return {"-" + wrap(p, 1), 0};
+        }
         if (exponent.is_equal(GiNaC::numeric(1, 2)))
             return {(style_.syntax == Syntax::latex ? "\\sqrt{" + print(base).text + "}" : "sqrt(" + print(base).text + ")"), 3};
         bool integer = GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_integer();
@@ -227,6 +281,11 @@ std::string double_literal(double v) {
 }
 
 std::string print_expression(const GiNaC::ex& e, const PrintStyle& style) { return Printer(style).print(e).text; }
+
+bool prints_negated(const GiNaC::ex& sum) {
+    PrintStyle plain;
+    return GiNaC::is_a<GiNaC::add>(sum) && Printer(plain).negate_sum(sum);
+}
 
 std::string stable_print(const GiNaC::ex& e) { return print_expression(e, PrintStyle{}); }
 

@@ -25,6 +25,11 @@ struct PrintStyle {
 
 std::string print_expression(const GiNaC::ex& e, const PrintStyle& style);
 
+/// True when the printers write `sum` negated, its sign moved out: GiNaC gives a sum inside a
+/// product or an integer power the sign that its hash order prefers, which changes from
+/// process to process; printed, a sum's first term in key order is positive, in every run.
+bool prints_negated(const GiNaC::ex& sum);
+
 /// GiNaC syntax; the text parses back to the same expression.
 std::string stable_print(const GiNaC::ex& e);
 /// LaTeX with the symbols' TeX names.

@@ -48,6 +48,9 @@ bool is_program_atom(const ex& e) {
 }
 
 ex Program::let(const ex& value) {
+    // A sum inside a product has the sign GiNaC's hash order gives it, different from run to
+    // run (chain_planar_12 gave 4 headers in 6 runs): bound with its printed sign instead.
+    if (is_a<GiNaC::add>(value) && prints_negated(value)) return -let(-value);
     ex a = atomize(value);
     return is_program_atom(a) ? a : bind(a);
 }
@@ -231,7 +234,7 @@ Program Program::pruned() const {
     return p;
 }
 
-ProgramEvaluator::ProgramEvaluator(const Program& program, const std::vector<GiNaC::symbol>& inputs) : ninputs_(inputs.size()) {
+ProgramEvaluator::ProgramEvaluator(const Program& program, const std::vector<GiNaC::ex>& inputs) : ninputs_(inputs.size()) {
     int slot = 0;
     for (const auto& s : inputs) slot_of_[s] = slot++;
     for (const auto& st : program.statements()) {

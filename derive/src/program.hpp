@@ -83,7 +83,7 @@ bool is_program_atom(const GiNaC::ex& e);
 /// Evaluates a program in double precision, for the structural checks of large models.
 class ProgramEvaluator {
 public:
-    ProgramEvaluator(const Program& program, const std::vector<GiNaC::symbol>& inputs);
+    ProgramEvaluator(const Program& program, const std::vector<GiNaC::ex>& inputs);
     /// Output values in the program's output order, for these input values.
     std::vector<double> run(const std::vector<double>& inputs) const;
 

@@ -3,16 +3,19 @@
 
 #include <ginac/ginac.h>
 
+#include <map>
 #include <vector>
 
 namespace derive {
 
 /// Works modulo sin² + cos² = 1 for a fixed list of angles (the coordinates).
 /// Arguments that are integer combinations of the angles (sin(2q), cos(q0 - q1)) are
-/// first expanded with the addition formulas; other trigonometric terms stay opaque.
+/// first expanded with the addition formulas; other trigonometric terms stay opaque, and so
+/// do non-integer powers and other functions (sqrt(2 - cos² q), exp(q)), whose bases and
+/// arguments are brought to the same normal form first.
 class TrigCanonical {
 public:
-    explicit TrigCanonical(const std::vector<GiNaC::symbol>& angles);
+    explicit TrigCanonical(const std::vector<GiNaC::ex>& angles);
 
     /// The unique normal form: expanded, every cos qᵢ to at most the first power
     /// (cos² → 1 − sin²). Rational expressions are normalized to numerator/denominator.
@@ -36,11 +39,15 @@ public:
 
 private:
     struct Angle {
-        GiNaC::symbol q, s, c;
+        GiNaC::ex q;             // the coordinate (a real symbol of the model)
+        GiNaC::realsymbol s, c;  // stand-ins for sin q, cos q
     };
-    GiNaC::ex to_polynomial(const GiNaC::ex& e) const;
+    GiNaC::ex to_polynomial(const GiNaC::ex& e, bool reduce_cos) const;
     GiNaC::ex from_polynomial(const GiNaC::ex& e) const;
+    GiNaC::ex to_stand_ins(const GiNaC::ex& e) const;
     GiNaC::ex reduce(const GiNaC::ex& poly, bool reduce_cos) const;
+    bool mentions_angle(const GiNaC::ex& e) const;
+    GiNaC::ex hide_opaque(const GiNaC::ex& e, GiNaC::exmap& hidden, std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less>& names) const;
     std::pair<GiNaC::ex, GiNaC::ex> sin_cos_of(const GiNaC::ex& arg) const;
     GiNaC::ex normal_form(const GiNaC::ex& e, bool reduce_cos) const;
 
