@@ -148,15 +148,28 @@ public:
     // next). Printed, such a sum takes the sign that makes its first term in key order
     // positive, and its sign moves out: true when that needs the sum negated.
     bool negate_sum(const ex& sum) {
+        // The first non-constant term by the text of its factors (its coefficient left out, so
+        // that 2*a*l*sin(q) is ordered by a*l*sin(q)): cos(q) - 1 stays as it is.
         std::string first;
-        bool negative = false;
+        bool negative = false, found = false;
         for (std::size_t i = 0; i < sum.nops(); ++i) {
-            std::string t = key(sum.op(i));
-            bool minus = !t.empty() && t[0] == '-';
-            if (minus) t.erase(0, 1);
-            if (i == 0 || t < first) {
+            const ex& term = sum.op(i);
+            if (GiNaC::is_a<GiNaC::numeric>(term)) continue;
+            numeric coeff = 1;
+            ex rest = 1;
+            if (GiNaC::is_a<GiNaC::mul>(term)) {
+                for (std::size_t k = 0; k < term.nops(); ++k) {
+                    if (GiNaC::is_a<GiNaC::numeric>(term.op(k))) coeff *= GiNaC::ex_to<numeric>(term.op(k));
+                    else rest *= term.op(k);
+                }
+            } else {
+                rest = term;
+            }
+            std::string t = key(rest);
+            if (!found || t < first) {
                 first = t;
-                negative = minus;
+                negative = coeff.is_negative();
+                found = true;
             }
         }
         return negative;
