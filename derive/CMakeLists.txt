@@ -8,6 +8,7 @@ add_library(derive_lib STATIC
   src/dimensions.cpp
   src/model.cpp
   src/identifiers.cpp
+  src/generalized_forces.cpp
   src/model_file.cpp
   src/trig_canonical.cpp
   src/mechanics.cpp

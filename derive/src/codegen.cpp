@@ -273,6 +273,14 @@ std::vector<Argument> arguments(std::initializer_list<const char*> inputs, std::
     return a;
 }
 
+// The documentation of what both formulations emit alike.
+const char* const inverse_dynamics_doc =
+    "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) - Qd(q, dq) that the inputs must supply\n"
+    "/// to produce ddq (Qd: dissipative_forces).\n";
+const char* const dissipative_forces_doc =
+    "/// Dissipative generalized forces Qd(q, dq) [nq]: viscous damping, Coulomb friction smoothed as\n"
+    "/// Fc dq/sqrt(dq^2 + eps^2), and -dR/ddq of the dissipation function R; Qd . dq <= 0.\n";
+
 /// Builds the language-neutral functions of a model, with their statistics.
 class CodeBuilder {
 public:
@@ -294,6 +302,7 @@ public:
             gravity();
             forward_dynamics();
             inverse_dynamics();
+            dissipative_forces();
             energies();
             rhs();
             rhs_jacobian();
@@ -427,15 +436,15 @@ private:
             add_program(function("forward_dynamics", forward_doc + " (articulated-body algorithm).\n", forward_args), aba);
         } else if (n_ > forward_unrolled_limit) {
             add_loops(function("forward_dynamics", forward_doc + " (CRBA, RNEA, LtDL along the tree).\n", forward_args),
-                      {"$T M[nq * nq], L[nq * nq], inv_d[nq];", "$detail::mass_and_bias(p, q, dq, M, ddq);", solved_bias_lines[0],
-                       solved_bias_lines[1], "$detail::ltdl_factor(M, L, inv_d);", "$detail::ltdl_solve(L, inv_d, ddq);"},
+                      {"$T M[nq * nq], L[nq * nq], inv_d[nq], Q[nq];", "$detail::mass_and_bias(p, q, dq, M, ddq);",
+                       "$detail::generalized_force(p, q, dq, u, Q);", solved_bias_line, "$detail::ltdl_factor(M, L, inv_d);",
+                       "$detail::ltdl_solve(L, inv_d, ddq);"},
                       forward_ops_);
         } else {
             add_program(function("forward_dynamics", forward_doc + " (CRBA, RNEA, LtDL along the tree).\n", forward_args), crba);
         }
-        from_program(function("inverse_dynamics", "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq (RNEA).\n",
-                              arguments({"p", "q", "dq", "ddq"}, {"Q"})),
-                     F::inverse_dynamics);
+        from_program(function("inverse_dynamics", inverse_dynamics_doc, arguments({"p", "q", "dq", "ddq"}, {"Q"})), F::inverse_dynamics);
+        from_program(function("dissipative_forces", dissipative_forces_doc, arguments({"p", "q", "dq"}, {"Qd"})), F::dissipative_forces);
         from_program(function("kinetic_energy", "/// Kinetic energy K(q, dq) [J].\n", arguments({"p", "q", "dq"}, {}), true), F::kinetic_energy);
         from_program(function("potential_energy", "/// Potential energy U(q) [J].\n", arguments({"p", "q"}, {}), true), F::potential_energy);
         rhs();
@@ -447,15 +456,17 @@ private:
                 total += helper_ops_["inverse_dynamics_tangent"];
                 total += solve_ops_;
             }
+            total += helper_ops_["generalized_force"];
+            total += helper_ops_["input_map"];
             for (unsigned j = 0; j < model_.nu(); ++j) total += solve_ops_;
             add_loops(function("rhs_jacobian",
                                jacobian_doc + "/// (exact: d ddq/dx = -M^-1 d RNEA/dx at the solved ddq, one directional derivative and one LtDL "
                                               "solve a column).\n",
                                jacobian_args),
-                      {"$T ddq[nq], M[nq * nq], L[nq * nq], inv_d[nq], sq[nq], sdq[nq], col[nq];",
+                      {"$T ddq[nq], M[nq * nq], L[nq * nq], inv_d[nq], sq[nq], sdq[nq], col[nq], Q[nq], Bu[nq * nu + 1];",
                        "$detail::mass_and_bias(p, x, x + nq, M, ddq);",
-                       solved_bias_lines[0],
-                       solved_bias_lines[1],
+                       "$detail::generalized_force(p, x, x + nq, u, Q);",
+                       solved_bias_line,
                        "$detail::ltdl_factor(M, L, inv_d);",
                        "$detail::ltdl_solve(L, inv_d, ddq);",
                        "for (int i = 0; i < nx * nx; ++i) A[i] = $T(0);",
@@ -466,13 +477,14 @@ private:
                        "        sq[i] = $T(i == k ? 1 : 0);",
                        "        sdq[i] = $T(i + nq == k ? 1 : 0);",
                        "    }",
-                       "    $detail::inverse_dynamics_tangent(p, x, x + nq, ddq, sq, sdq, col);",
+                       "    $detail::inverse_dynamics_tangent(p, x, x + nq, ddq, u, sq, sdq, col);",
                        "    for (int i = 0; i < nq; ++i) col[i] = -col[i];",
                        "    $detail::ltdl_solve(L, inv_d, col);",
                        "    for (int i = 0; i < nq; ++i) A[nq + i + k * nx] = col[i];",
                        "}",
+                       "$detail::input_map(p, x, x + nq, Bu);",
                        "for (int j = 0; j < nu; ++j) {",
-                       "    for (int i = 0; i < nq; ++i) col[i] = $T(i == $detail::input_coordinate[j] ? 1 : 0);",
+                       "    for (int i = 0; i < nq; ++i) col[i] = Bu[i + j * nq];",
                        "    $detail::ltdl_solve(L, inv_d, col);",
                        "    for (int i = 0; i < nq; ++i) B[nq + i + j * nx] = col[i];",
                        "}"},
@@ -485,10 +497,8 @@ private:
         }
     }
 
-    // ddq = Q(u) - h, with h from mass_and_bias already in ddq.
-    static constexpr const char* solved_bias_lines[2] = {
-        "for (int i = 0; i < nq; ++i) ddq[i] = -ddq[i];",
-        "for (int j = 0; j < nu; ++j) ddq[$detail::input_coordinate[j]] = ddq[$detail::input_coordinate[j]] + u[j];"};
+    // ddq = Q(q, dq, u) - h, with h from mass_and_bias already in ddq and Q from generalized_force.
+    static constexpr const char* solved_bias_line = "for (int i = 0; i < nq; ++i) ddq[i] = Q[i] - ddq[i];";
 
     // LtDL along a general tree: the walks follow tree_parent, so branches cost nothing.
     void tree_solvers() {
@@ -550,12 +560,9 @@ private:
     void loop_helpers() {
         using F = DynamicsFunction;
         CoordinateTree tree = coordinate_tree(model_);
-        std::vector<int> input_coordinate;
-        for (const auto& u : model_.inputs) input_coordinate.push_back(static_cast<int>(u.coordinate));
-        input_coordinate.push_back(-1);
-        code_.tables_doc = "/// Coordinates in tree order (parents first), the position of each one's nearest moving\n"
-                           "/// ancestor (-1: none), and the coordinate each input acts on (then -1).\n";
-        code_.tables = {{"tree_order", "nq", tree.order}, {"tree_parent", "nq", tree.parent}, {"input_coordinate", "nu + 1", input_coordinate}};
+        code_.tables_doc = "/// Coordinates in tree order (parents first) and the position of each one's nearest moving\n"
+                           "/// ancestor (-1: none).\n";
+        code_.tables = {{"tree_order", "nq", tree.order}, {"tree_parent", "nq", tree.parent}};
         bool chain = true;
         for (unsigned k = 0; k < n_; ++k) chain = chain && tree.order[k] == static_cast<int>(k) && tree.parent[k] == static_cast<int>(k) - 1;
         adding_helpers_ = true;
@@ -568,9 +575,17 @@ private:
         from_program(function("mass_and_bias", "/// M(q) [nq × nq] (CRBA) and h = C dq + G [nq] (RNEA), sharing one set of sin/cos.\n",
                               arguments({"p", "q", "dq"}, {"M", "h"})),
                      F::mass_and_bias);
-        from_program(function("inverse_dynamics_tangent", "/// Directional derivative of inverse_dynamics along (sq, sdq), with ddq held.\n",
-                              arguments({"p", "q", "dq", "ddq", "sq", "sdq"}, {"dtau"})),
+        from_program(function("inverse_dynamics_tangent", "/// Directional derivative of RNEA - Q(q, dq, u) along (sq, sdq), with ddq and u held.\n",
+                              arguments({"p", "q", "dq", "ddq", "u", "sq", "sdq"}, {"dtau"})),
                      F::inverse_dynamics_tangent);
+        // The generalized forces (input maps and dissipation) and B's columns dQ/du; Bu has one
+        // spare entry so that a model without inputs declares no zero-length array.
+        from_program(function("generalized_force", "/// Q(q, dq, u) [nq]: the inputs through their maps plus the dissipative forces.\n",
+                              arguments({"p", "q", "dq", "u"}, {"Q"})),
+                     F::generalized_force);
+        from_program(function("input_map", "/// dQ/du [nq × nu], column-major (free of u: input maps are affine).\n",
+                              arguments({"p", "q", "dq"}, {"Bu"})),
+                     F::input_map);
         from_program(function("momentum_tangent", "/// Directional derivative along sq of the generalized momentum p = M(q) dq, with dq held.\n",
                               arguments({"p", "q", "dq", "sq"}, {"dp"})),
                      F::momentum_tangent);
@@ -594,7 +609,8 @@ private:
         forward_ops_ = helper_ops_["mass_and_bias"];
         forward_ops_ += factor;
         forward_ops_ += solve_ops_;
-        forward_ops_.additions += static_cast<long>(model_.nu());
+        forward_ops_ += helper_ops_["generalized_force"];
+        forward_ops_.additions += static_cast<long>(n_);
     }
 
     // The b of M ddq = b: Q − (C q̇ + G), as locals bound to the solve recipe's own symbols:
@@ -681,14 +697,19 @@ private:
         Body body(options_.cse);
         std::vector<Target> t;
         for (unsigned i = 0; i < n_; ++i) {
-            ex Qi = mech_.h(i, 0);
+            ex Qi = mech_.h(i, 0) - mech_.Qd(i, 0);
             for (unsigned j = 0; j < n_; ++j) Qi += mech_.M(i, j) * model_.coordinates[j].ddq;
             t.push_back(Target::store("Q", i, names(Qi)));
         }
         body.block(t);
-        finish(function("inverse_dynamics", "/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq.\n",
-                        arguments({"p", "q", "dq", "ddq"}, {"Q"})),
-               body, names);
+        finish(function("inverse_dynamics", inverse_dynamics_doc, arguments({"p", "q", "dq", "ddq"}, {"Q"})), body, names);
+    }
+
+    void dissipative_forces() {
+        CodeNames names(model_, false);
+        Body body(options_.cse);
+        body.block(column_major_targets("Qd", mech_.Qd, names));
+        finish(function("dissipative_forces", dissipative_forces_doc, arguments({"p", "q", "dq"}, {"Qd"})), body, names);
     }
 
     void energies() {

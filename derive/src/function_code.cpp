@@ -186,7 +186,9 @@ std::string model_comment(const ModelCode& code, const std::string& params_type,
     out += "\n//   u [nu]:";
     if (model.inputs.empty()) out += " (none)";
     for (std::size_t k = 0; k < model.inputs.size(); ++k)
-        out += " " + std::to_string(k) + " " + model.inputs[k].name + " (on " + model.coordinates[model.inputs[k].coordinate].name + ")" +
+        out += " " + std::to_string(k) + " " + model.inputs[k].name +
+               (model.inputs[k].mapped ? std::string(" (through its generalized_force map)")
+                                       : " (on " + model.coordinates[model.inputs[k].coordinate].name + ")") +
                (k + 1 < model.inputs.size() ? "," : "");
     out += "\n//   x [nx = 2 nq] = [q; dq], dx = [dq; ddq]\n//   parameters (members of " + params_type + "):";
     for (const auto& p : model.parameters) out += " " + p.name;

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "diagnostics.hpp"
+#include "generalized_forces.hpp"
 #include "time_budget.hpp"
 #include "tree.hpp"
 
@@ -129,9 +130,14 @@ Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds)
         m.euler_lagrange(i, 0) = trig.canonical(time_derivative(model, m.L.diff(c.dq)) - m.L.diff(c.q));
         deadline.check(("the equation of motion of " + c.name).c_str());
     }
-    for (const Input& u : model.inputs) {
-        unsigned i = static_cast<unsigned>(u.coordinate);
-        m.Q(i, 0) = m.Q(i, 0) + u.symbol;
+    // Q = Q_u + Q_d: the inputs through their maps, and the dissipation (generalized_forces.hpp).
+    m.Qu = matrix(n, 1);
+    m.Qd = matrix(n, 1);
+    const std::vector<ex> Qu = input_forces(model), Qd = dissipative_forces(model);
+    for (unsigned i = 0; i < n; ++i) {
+        m.Qu(i, 0) = Qu[i];
+        m.Qd(i, 0) = Qd[i];
+        m.Q(i, 0) = Qu[i] + Qd[i];
     }
 
     // M: the coefficients of q̈ in the Euler–Lagrange equations; h: what remains at q̈ = 0.
@@ -175,6 +181,8 @@ std::map<std::string, matrix> named_quantities(const Model& model, const Mechani
     q["C"] = mech.C;
     q["G"] = mech.G;
     q["Q"] = mech.Q;
+    q["Qu"] = mech.Qu;
+    q["Qd"] = mech.Qd;
     q["h"] = mech.h;
     for (std::size_t i = 0; i < model.bodies.size(); ++i) {
         const Body& body = model.bodies[i];

@@ -29,7 +29,8 @@ struct Mechanics {
     std::vector<BodyMechanics> bodies;
     GiNaC::ex K, U, L;                     // eqs. (7), (10), (29)
     GiNaC::matrix euler_lagrange;          // d/dt ∂L/∂q̇ − ∂L/∂q, eqs. (30)–(33) left sides
-    GiNaC::matrix Q;                       // generalized forces of the inputs (right sides)
+    GiNaC::matrix Q;                       // generalized forces (right sides): Q = Qu + Qd
+    GiNaC::matrix Qu, Qd;                  // of the inputs (their maps), and dissipative (issue 11)
     GiNaC::matrix M, C, G;                 // eq. (34): M q̈ + C q̇ + G = Q
     GiNaC::matrix h;                       // bias C q̇ + G, the Euler–Lagrange left side at q̈ = 0
 };
@@ -56,7 +57,7 @@ Mechanics derive_mechanics(const Model& model, std::size_t max_terms = 2000, dou
 Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds = 0);
 
 /// Named derived quantities, as the paper file refers to them: K, U, L, M, C, G, Q, h,
-/// K_<body>, U_<body>, x_/y_/z_<body>, vx_/vy_/vz_<body>, v2_<body>, p_<body>, v_<body>,
+/// Qu, Qd (the inputs' and the dissipative parts of Q), K_<body>, U_<body>, x_/y_/z_<body>, vx_/vy_/vz_<body>, v2_<body>, p_<body>, v_<body>,
 /// omega_<body>, eom_<coordinate> (Euler–Lagrange left side minus its generalized force)
 /// and eom (all of them). Scalars are 1×1 matrices.
 std::map<std::string, GiNaC::matrix> named_quantities(const Model& model, const Mechanics& mech);

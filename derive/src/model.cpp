@@ -43,7 +43,21 @@ std::string Model::canonical_text() const {
     out << "model " << name << "\n";
     for (const auto& c : coordinates) out << "coordinate " << c.name << "\n";
     for (const auto& p : parameters) out << "parameter " << p.name << " " << exact(p.value) << " " << p.unit << "\n";
-    for (const auto& u : inputs) out << "input " << u.name << " " << coordinates[u.coordinate].name << "\n";
+    // Dissipation and input maps only when present: models without them keep their hash.
+    for (const auto& c : coordinates) {
+        if (c.damping != 0) out << "damping " << c.name << " " << text(c.damping) << "\n";
+        if (c.coulomb != 0) out << "coulomb " << c.name << " " << text(c.coulomb) << " " << text(c.coulomb_smoothing) << "\n";
+    }
+    for (const auto& u : inputs) {
+        if (!u.mapped) {
+            out << "input " << u.name << " " << coordinates[u.coordinate].name << "\n";
+            continue;
+        }
+        out << "input " << u.name << " map";
+        for (const auto& f : u.generalized_force) out << " " << text(f) << ";";
+        out << "\n";
+    }
+    if (dissipation != 0) out << "dissipation " << text(dissipation) << "\n";
     for (const auto& b : bodies) {
         out << "body " << b.name << "\n";
         if (b.has_mass)

@@ -23,6 +23,11 @@ struct Coordinate {
     GiNaC::realsymbol q, dq, ddq;
     SourcePos pos;  // of its declaration
     std::optional<Dimension> dimension;  // of `unit`; none when a world-form file gives no unit
+    // Dissipation on this coordinate (issue 11), constants of the parameters: viscous damping
+    // b (Q = −b q̇) and Coulomb friction Fc smoothed over the velocity ε
+    // (Q = −Fc q̇/√(q̇² + ε²)); zero when the file gives none. Positions: the keys' values.
+    GiNaC::ex damping = 0, coulomb = 0, coulomb_smoothing = 0;
+    SourcePos damping_pos, coulomb_pos, coulomb_smoothing_pos;
 };
 
 /// A constant of the model with its default value (SI units).
@@ -34,12 +39,18 @@ struct Parameter {
     Dimension dimension;  // of `unit`
 };
 
-/// A generalized force u_k that acts on one coordinate (it appears on the right of (3)).
+/// An input u_k and the generalized force it produces (the right of (3)): a unit force on one
+/// coordinate (`coordinate`), or an input map f_k(q, q̇, u_k) [nq] affine in u_k
+/// (`generalized_force`: a DC motor, a torque between two bodies, a gear ratio).
 struct Input {
     std::string name, unit, description;
-    std::size_t coordinate = 0;
+    std::size_t coordinate = 0;                  // the coordinate of a unit force (when !mapped)
     GiNaC::realsymbol symbol;
     std::optional<Dimension> dimension;  // energy per unit of its coordinate; none when that has no unit
+    bool mapped = false;                         // given by `generalized_force`
+    std::vector<GiNaC::ex> generalized_force;    // f_k [nq], filled for both forms
+    std::vector<SourcePos> generalized_force_pos;  // of each entry (mapped inputs)
+    SourcePos pos;                               // of its name
 };
 
 /// One factor of an orientation: a rotation by `angle` about the body's current `axis`.
@@ -96,6 +107,8 @@ struct Model {
     GiNaC::ex potential = 0;              // explicit potential not tied to a body
     bool has_gravity = false;
     std::array<GiNaC::ex, 3> gravity{0, 0, 0};  // gravity vector in world axes
+    GiNaC::ex dissipation = 0;                  // Rayleigh dissipation function R(q, q̇): Q = −∂R/∂q̇
+    SourcePos dissipation_pos;
 
     std::size_t nq() const { return coordinates.size(); }
     std::size_t nu() const { return inputs.size(); }

@@ -12,6 +12,8 @@
 
 #include "dimensions.hpp"
 #include "identifiers.hpp"
+#include "expression_diff.hpp"
+#include "generalized_forces.hpp"
 #include "toml_access.hpp"
 #include "urdf_import.hpp"
 
@@ -25,7 +27,7 @@ public:
 
     Model read() {
         doc_.allow_only(doc_.root(), {"name", "description", "coordinates", "parameters", "inputs", "bodies",
-                                      "potential", "gravity"});
+                                      "potential", "gravity", "dissipation"});
         model_.file = doc_.file();
         model_.name = doc_.required_string(doc_.root(), "name", "the model");
         if (!is_identifier(model_.name))
@@ -39,6 +41,7 @@ public:
         refuse_outside_configuration();
         read_bodies();
         read_potentials();
+        read_generalized_forces();
         check_dimensions();
         validate_physics();
         return std::move(model_);
@@ -62,14 +65,19 @@ private:
         if (coords.empty()) throw InputError(doc_.pos_of(coords), "the model needs at least one coordinate");
         for (const toml::node& node : coords) {
             const toml::table& c = doc_.as_table(node, "each coordinate");
-            doc_.allow_only(c, {"name", "unit", "description"});
+            doc_.allow_only(c, {"name", "unit", "description", "damping", "coulomb", "coulomb_smoothing"});
+            coordinate_tables_.push_back(&c);
             std::string name = doc_.required_string(c, "name", "a coordinate");
             SourcePos pos = doc_.pos_of(c, "name");
             claim(name, pos, "coordinate");
             claim("d" + name, pos, "velocity of coordinate");
             claim("dd" + name, pos, "acceleration of coordinate");
-            model_.coordinates.push_back({name, doc_.optional_string(c, "unit"), doc_.optional_string(c, "description"),
-                                          GiNaC::realsymbol(), GiNaC::realsymbol(), GiNaC::realsymbol(), pos, std::nullopt});
+            Coordinate coordinate;
+            coordinate.name = name;
+            coordinate.unit = doc_.optional_string(c, "unit");
+            coordinate.description = doc_.optional_string(c, "description");
+            coordinate.pos = pos;
+            model_.coordinates.push_back(coordinate);
             if (c.contains("unit"))
                 model_.coordinates.back().dimension =
                     parse_unit(model_.coordinates.back().unit, doc_.pos_of(c, "unit"), "coordinate '" + name + "' unit");
@@ -99,10 +107,25 @@ private:
         if (const toml::array* arr = doc_.optional_array(doc_.root(), "inputs", "the model")) {
             for (const toml::node& node : *arr) {
                 const toml::table& t = doc_.as_table(node, "each input");
-                doc_.allow_only(t, {"name", "coordinate", "unit", "description"});
+                doc_.allow_only(t, {"name", "coordinate", "generalized_force", "unit", "description"});
                 Input u;
                 u.name = doc_.required_string(t, "name", "an input");
-                claim(u.name, doc_.pos_of(t, "name"), "input");
+                u.pos = doc_.pos_of(t, "name");
+                claim(u.name, u.pos, "input");
+                input_tables_.push_back(&t);
+                // Two forms: a unit force on one coordinate, or an input map (read with the
+                // other expressions, once every name is declared).
+                if (t.contains("coordinate") == t.contains("generalized_force"))
+                    throw InputError(u.pos, "input '" + u.name + "' needs exactly one of 'coordinate' (a unit force on it) and "
+                                            "'generalized_force' (its generalized force on every coordinate)");
+                if (t.contains("generalized_force")) {
+                    u.mapped = true;
+                    u.unit = doc_.optional_string(t, "unit");
+                    if (t.contains("unit")) u.dimension = parse_unit(u.unit, doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
+                    u.description = doc_.optional_string(t, "description");
+                    model_.inputs.push_back(u);
+                    continue;
+                }
                 std::string on = doc_.required_string(t, "coordinate", "input '" + u.name + "'");
                 auto it = std::find_if(model_.coordinates.begin(), model_.coordinates.end(),
                                        [&](const Coordinate& c) { return c.name == on; });
@@ -385,6 +408,88 @@ private:
         read_inertia(t, b, ctx);
     }
 
+    // Dissipation per coordinate, the Rayleigh function and the input maps (issue 11).
+    void read_generalized_forces() {
+        const std::size_t n = model_.nq();
+        for (std::size_t i = 0; i < n; ++i) {
+            Coordinate& c = model_.coordinates[i];
+            const toml::table& t = *coordinate_tables_[i];
+            std::string ctx = "coordinate '" + c.name + "'";
+            auto constant = [&](const char* key, GiNaC::ex& value, SourcePos& pos, bool positive) {
+                if (!t.contains(key)) return;
+                pos = doc_.pos_of(t, key);
+                value = expression(t, key, ctx);
+                if (depends_on_state(value))
+                    throw InputError(pos, ctx + " '" + key + "' must be a constant of the parameters, not depend on the state "
+                                          "or the inputs (a state-dependent dissipation is a Rayleigh function: 'dissipation')");
+                double v = value_of(value, pos, ctx + " '" + key + "'");
+                if (positive && !(v > 0))
+                    throw InputError(pos, ctx + " '" + key + "' must be positive (the velocity over which Coulomb friction "
+                                          "changes sign), got " + toml_access::format_double(v));
+                if (!positive && !(v >= 0))
+                    throw InputError(pos, ctx + " '" + key + "' must not be negative (it would add energy), got " +
+                                          toml_access::format_double(v));
+            };
+            constant("damping", c.damping, c.damping_pos, false);
+            constant("coulomb", c.coulomb, c.coulomb_pos, false);
+            constant("coulomb_smoothing", c.coulomb_smoothing, c.coulomb_smoothing_pos, true);
+            if (t.contains("coulomb") && !t.contains("coulomb_smoothing"))
+                throw InputError(c.coulomb_pos, ctx + " gives 'coulomb' without 'coulomb_smoothing': Coulomb friction is "
+                                                "smoothed as Fc*v/sqrt(v^2 + eps^2), give the velocity eps");
+            if (t.contains("coulomb_smoothing") && !t.contains("coulomb"))
+                throw InputError(c.coulomb_smoothing_pos, ctx + " gives 'coulomb_smoothing' without 'coulomb'");
+        }
+        if (doc_.root().contains("dissipation")) {
+            model_.dissipation_pos = doc_.pos_of(doc_.root(), "dissipation");
+            model_.dissipation = expression(doc_.root(), "dissipation", "the model");
+            for (const auto& u : model_.inputs)
+                if (model_.dissipation.has(u.symbol))
+                    throw InputError(model_.dissipation_pos, "the dissipation function R(q, dq) must not depend on input '" + u.name +
+                                                                 "': an input acts through its own 'generalized_force'");
+            for (const auto& c : model_.coordinates)
+                if (model_.dissipation.has(c.ddq))
+                    throw InputError(model_.dissipation_pos, "the dissipation function R(q, dq) must not depend on the acceleration dd" + c.name);
+        }
+        for (std::size_t k = 0; k < model_.inputs.size(); ++k) {
+            Input& u = model_.inputs[k];
+            if (!u.mapped) {
+                u.generalized_force.assign(n, GiNaC::ex(0));
+                u.generalized_force[u.coordinate] = u.symbol;
+                continue;
+            }
+            const toml::table& t = *input_tables_[k];
+            std::string ctx = "input '" + u.name + "' generalized_force";
+            const toml::array& a = doc_.required_array(t, "generalized_force", "input '" + u.name + "'");
+            if (a.size() != n)
+                throw InputError(doc_.pos_of(a), ctx + " must have one entry a coordinate (" + std::to_string(n) + "), not " +
+                                                     std::to_string(a.size()));
+            bool acts = false;
+            for (std::size_t i = 0; i < n; ++i) {
+                SourcePos pos = doc_.pos_of(a[i]);
+                GiNaC::ex f = expression(a[i], ctx + "[" + std::to_string(i) + "] (on " + model_.coordinates[i].name + ")");
+                for (const auto& other : model_.inputs)
+                    if (other.name != u.name && f.has(other.symbol))
+                        throw InputError(pos, ctx + " on " + model_.coordinates[i].name + " uses input '" + other.name +
+                                                  "': each input's map may use only its own input");
+                for (const auto& c : model_.coordinates)
+                    if (f.has(c.ddq))
+                        throw InputError(pos, ctx + " on " + model_.coordinates[i].name + " depends on the acceleration dd" + c.name +
+                                                  ": a generalized force may depend on q, dq and the parameters only");
+                // Affine in u: its derivative must be free of u (so B = df/du is the map itself).
+                GiNaC::ex slope = GiNaC::normal(GiNaC::expand(f.diff(u.symbol)));
+                if (slope.has(u.symbol))
+                    throw InputError(pos, ctx + " on " + model_.coordinates[i].name + " is not affine in " + u.name +
+                                              " (its derivative by " + u.name + " is " + format_expression(slope) +
+                                              "): an input map must be a*" + u.name + " + c with a, c free of " + u.name);
+                acts = acts || !slope.is_zero();
+                u.generalized_force.push_back(f);
+                u.generalized_force_pos.push_back(pos);
+            }
+            if (!acts)
+                throw InputError(doc_.pos_of(a), ctx + " does not depend on " + u.name + ": the input would act on nothing");
+        }
+    }
+
     void read_potentials() {
         if (doc_.root().contains("potential")) model_.potential = expression(doc_.root(), "potential", "the model", in_potential_);
         if (doc_.root().contains("gravity")) {
@@ -457,6 +562,25 @@ private:
         }
         if (doc_.root().contains("potential")) check(model_.potential, *doc_.root().get("potential"), energy, "the model's potential");
         if (model_.has_gravity) check_vector(model_.gravity, doc_.root(), "gravity", m / s.pow(2), "gravity");
+        // Dissipation and input maps (issue 11): generalized forces of each coordinate.
+        for (std::size_t i = 0; i < model_.nq(); ++i) {
+            const Coordinate& c = model_.coordinates[i];
+            const std::optional<Dimension> force = generalized_force_dimension(model_, i);
+            std::optional<Dimension> rate, per_rate;
+            if (c.dimension) rate = *c.dimension / s;
+            if (force && rate) per_rate = *force / *rate;
+            const std::string ctx = "coordinate '" + c.name + "'";
+            if (!c.damping.is_zero()) dims.expect(c.damping, per_rate, c.damping_pos, ctx + " damping (force per unit of rate)");
+            if (!c.coulomb.is_zero()) {
+                dims.expect(c.coulomb, force, c.coulomb_pos, ctx + " coulomb (a generalized force)");
+                dims.expect(c.coulomb_smoothing, rate, c.coulomb_smoothing_pos, ctx + " coulomb_smoothing (a rate)");
+            }
+            for (const Input& u : model_.inputs)
+                if (u.mapped)
+                    dims.expect(u.generalized_force[i], force, u.generalized_force_pos[i],
+                                "input '" + u.name + "' generalized_force on " + c.name + " (a generalized force)");
+        }
+        if (!model_.dissipation.is_zero()) dims.expect(model_.dissipation, energy / s, model_.dissipation_pos, "the dissipation function (a power)");
     }
 
     // A revolute joint turns its coordinate by an angle, a prismatic one moves it by a length: a
@@ -487,6 +611,7 @@ private:
         const toml::array* arr = doc_.root().get_as<toml::array>("inputs");
         for (std::size_t k = 0; k < model_.inputs.size(); ++k) {
             Input& u = model_.inputs[k];
+            if (u.mapped) continue;  // its own unit (V, A, ...); its map is checked in check_dimensions
             const Coordinate& c = model_.coordinates[u.coordinate];
             std::optional<Dimension> want = generalized_force_dimension(model_, u.coordinate);
             if (!want) continue;
@@ -554,6 +679,13 @@ private:
             }
             constant(b.com, doc_.pos_of(t, "com"), "com");
         }
+        // Dissipation only removes energy: a Rayleigh function that adds some is a modelling error.
+        if (!model_.dissipation.is_zero()) {
+            DissipationPower power = dissipation_power(model_, dissipation_samples);
+            if (!power.passed)
+                throw InputError(model_.dissipation_pos, "the dissipation function adds energy: its forces -dR/ddq have power Qd.dq > 0 " +
+                                                             power.where + " (R must be non-negative definite in the velocities, e.g. b*dq^2/2)");
+        }
         // A coordinate that no expression mentions leaves a zero row in M (tree form: every
         // coordinate has its joint, checked while reading).
         for (std::size_t i = 0; i < model_.coordinates.size() && !model_.tree_form; ++i) {
@@ -616,6 +748,7 @@ private:
     RefusedNames in_position_, in_potential_, in_rate_;  // see refuse_outside_configuration()
     std::map<std::string, SourcePos> claimed_;
     std::vector<const toml::table*> body_tables_;
+    std::vector<const toml::table*> coordinate_tables_, input_tables_;
 };
 
 }  // namespace

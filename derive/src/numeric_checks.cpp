@@ -9,12 +9,14 @@
 #include <sstream>
 
 #include "diagnostics.hpp"
+#include "generalized_forces.hpp"
 #include "recursive_dynamics.hpp"
 
 namespace derive {
 namespace {
 
 using Eigen::MatrixXd;
+using GiNaC::ex;
 using Eigen::VectorXd;
 
 MatrixXd as_matrix(const std::vector<double>& v, long n) { return Eigen::Map<const MatrixXd>(v.data(), n, n); }
@@ -94,7 +96,8 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
         return std::vector<double>(C.data(), C.data() + n * n);
     };
     RecursiveFunction aba_of(model, F::forward_dynamics_aba), G_of(model, F::gravity), h_of(model, F::bias),
-        K_of(model, F::kinetic_energy), U_of(model, F::potential_energy), fd_of(model, F::forward_dynamics), id_of(model, F::inverse_dynamics);
+        K_of(model, F::kinetic_energy), U_of(model, F::potential_energy), fd_of(model, F::forward_dynamics), id_of(model, F::inverse_dynamics),
+        Q_of(model, F::generalized_force), Qd_of(model, F::dissipative_forces);
     std::mt19937_64 rng(20261214);
     std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-2, 2);
     const VectorXd none = VectorXd::Zero(n), no_u = VectorXd::Zero(nu);
@@ -140,8 +143,9 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
         bias.take((h - C * dq - G).cwiseAbs().maxCoeff() / (h.cwiseAbs().maxCoeff() + (C * dq).cwiseAbs().maxCoeff() + gscale), at.str());
         double K = K_of(q, dq, none, no_u)[0], K2 = 0.5 * dq.dot(M * dq);
         energy.take(std::fabs(K - K2) / (std::fabs(K2) + 1e-300), at.str());
-        VectorXd ddq = as_vector(fd_of(q, dq, none, u)), Q = as_vector(id_of(q, dq, ddq, no_u)), Qu = VectorXd::Zero(n);
-        for (long k = 0; k < nu; ++k) Qu[static_cast<long>(model.inputs[static_cast<std::size_t>(k)].coordinate)] += u[k];
+        // The inputs' generalized force Qu = Q - Qd, through their maps.
+        VectorXd ddq = as_vector(fd_of(q, dq, none, u)), Q = as_vector(id_of(q, dq, ddq, no_u)),
+                 Qu = as_vector(Q_of(q, dq, none, u)) - as_vector(Qd_of(q, dq, none, no_u));
         VectorXd ddq_aba = as_vector(aba_of(q, dq, none, u));
         articulated.take((ddq_aba - ddq).cwiseAbs().maxCoeff() / (1 + ddq.cwiseAbs().maxCoeff()), at.str());
         inverse.take((Q - Qu).cwiseAbs().maxCoeff() / (M.cwiseAbs().maxCoeff() * ddq.cwiseAbs().maxCoeff() + h.cwiseAbs().maxCoeff() + 1e-300),
@@ -168,6 +172,9 @@ std::vector<CheckResult> numeric_structural_checks(const Model& model, int sampl
     add("K = dq' M dq / 2 (numeric)", energy, 1e-9);
     add("inverse_dynamics(forward_dynamics(u)) = Q(u) (numeric)", inverse, 1e-9);
     add("articulated-body forward dynamics = CRBA + LtDL (numeric)", articulated, 1e-9);
+    bool dissipative = false;
+    for (const ex& f : dissipative_forces(model)) dissipative = dissipative || !f.is_zero();
+    if (dissipative) out.push_back(dissipation_check(model));
     return out;
 }
 

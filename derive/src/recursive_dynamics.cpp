@@ -5,6 +5,7 @@
 // origin in λ coordinates).
 #include "recursive_dynamics.hpp"
 
+#include "generalized_forces.hpp"
 #include "mechanics.hpp"
 #include "tree.hpp"
 
@@ -489,10 +490,11 @@ std::vector<ex> symbols_of(const Model& m, int which) {  // 0 q, 1 dq, 2 ddq
     return s;
 }
 
-std::vector<ex> input_forces(const Model& m) {
-    std::vector<ex> Q(m.nq(), ex(0));
-    for (const Input& u : m.inputs) Q[u.coordinate] += u.symbol;
-    return Q;
+/// Q(q, dq, u) = Qu + Qd, each entry bound in the program (small: a few terms a coordinate).
+std::vector<ex> program_forces(Program& p, const std::vector<ex>& Q) {
+    std::vector<ex> bound;
+    for (const ex& e : Q) bound.push_back(p.let(e));
+    return bound;
 }
 
 }  // namespace
@@ -535,7 +537,7 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
         for (unsigned i = 0; i < v.size(); ++i) p.output(name, i, v[i]);
     };
     auto bias_rhs = [&]() {  // b = Q(u) − h
-        std::vector<ex> h = rec.rnea(dq, zero, true), Q = input_forces(model), b(n);
+        std::vector<ex> h = rec.rnea(dq, zero, true), Q = program_forces(p, generalized_forces(model)), b(n);
         for (unsigned i = 0; i < n; ++i) b[i] = p.let(Q[i] - h[i]);
         return b;
     };
@@ -543,7 +545,20 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
         case DynamicsFunction::mass_matrix: output_matrix("M", rec.crba()); break;
         case DynamicsFunction::gravity: output_vector("G", rec.rnea(zero, zero, true)); break;
         case DynamicsFunction::bias: output_vector("h", rec.rnea(dq, zero, true)); break;
-        case DynamicsFunction::inverse_dynamics: output_vector("Q", rec.rnea(dq, ddq, true)); break;
+        case DynamicsFunction::inverse_dynamics: {
+            std::vector<ex> tau = rec.rnea(dq, ddq, true), Qd = program_forces(p, dissipative_forces(model));
+            for (unsigned i = 0; i < n; ++i) tau[i] = p.let(tau[i] - Qd[i]);
+            output_vector("Q", tau);
+            break;
+        }
+        case DynamicsFunction::dissipative_forces: output_vector("Qd", program_forces(p, dissipative_forces(model))); break;
+        case DynamicsFunction::generalized_force: output_vector("Q", program_forces(p, generalized_forces(model))); break;
+        case DynamicsFunction::input_map: {
+            std::vector<std::vector<ex>> B = input_map(model);
+            for (unsigned j = 0; j < B.size(); ++j)
+                for (unsigned i = 0; i < n; ++i) p.output("Bu", i + j * n, p.let(B[j][i]));
+            break;
+        }
         case DynamicsFunction::kinetic_energy: p.output("energy", 0, rec.kinetic_energy(dq)); break;
         case DynamicsFunction::potential_energy: p.output("energy", 0, rec.potential_energy()); break;
         case DynamicsFunction::forward_dynamics: {
@@ -571,14 +586,15 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
             output_matrix("C", C);
             break;
         }
-        case DynamicsFunction::forward_dynamics_aba: output_vector("ddq", rec.aba(dq, input_forces(model))); break;
+        case DynamicsFunction::forward_dynamics_aba: output_vector("ddq", rec.aba(dq, program_forces(p, generalized_forces(model)))); break;
         case DynamicsFunction::mass_and_bias: {
             output_matrix("M", rec.crba());
             output_vector("h", rec.rnea(dq, zero, true));
             break;
         }
         case DynamicsFunction::inverse_dynamics_tangent: {
-            std::vector<ex> tau = rec.rnea(dq, ddq, true);
+            std::vector<ex> tau = rec.rnea(dq, ddq, true), Q = program_forces(p, generalized_forces(model));
+            for (unsigned i = 0; i < n; ++i) tau[i] = p.let(tau[i] - Q[i]);
             std::vector<GiNaC::symbol> s = direction_symbols(model);
             GiNaC::exmap seeds;
             for (unsigned j = 0; j < n; ++j) {
@@ -609,7 +625,9 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
                 xi = p.copy(xi);
                 frozen.insert(xi);
             }
-            std::vector<ex> tau = rec.rnea(dq, x, true);
+            // M ddq = Q(q, dq, u) − h: the Jacobian differentiates RNEA − Q.
+            std::vector<ex> tau = rec.rnea(dq, x, true), Q = program_forces(p, generalized_forces(model));
+            for (unsigned i = 0; i < n; ++i) tau[i] = p.let(tau[i] - Q[i]);
             const unsigned nx = 2 * n, nu = static_cast<unsigned>(model.nu());
             const std::size_t base = p.statements().size();
             std::vector<std::vector<ex>> A(nx, std::vector<ex>(nx, ex(0))), B(nx, std::vector<ex>(nu, ex(0)));
@@ -621,9 +639,9 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
                 std::vector<ex> y = rec.solve(F, column);
                 for (unsigned i = 0; i < n; ++i) A[n + i][k] = y[i];
             }
+            std::vector<std::vector<ex>> Bu = input_map(model);
             for (unsigned j = 0; j < nu; ++j) {
-                std::vector<ex> column(n, ex(0));
-                column[model.inputs[j].coordinate] = 1;
+                std::vector<ex> column = program_forces(p, Bu[j]);
                 std::vector<ex> y = rec.solve(F, column);
                 for (unsigned i = 0; i < n; ++i) B[n + i][j] = y[i];
             }

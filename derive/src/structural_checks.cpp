@@ -1,6 +1,8 @@
 // Symbolic identities and sampled definiteness of M, C, G.
 #include "structural_checks.hpp"
 
+#include "generalized_forces.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -52,6 +54,15 @@ CheckResult symbolic(const std::string& name, const TrigCanonical& trig, const m
 }  // namespace
 
 bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::string& where, unsigned* pivot) {
+CheckResult dissipation_check(const Model& model) {
+    DissipationPower power = dissipation_power(model, dissipation_samples);
+    std::ostringstream d;
+    d << "largest Qd.dq / sum |Qd_i dq_i| = " << power.largest << " over " << dissipation_samples << " seeded states ("
+      << power.where << ")";
+    return {"dissipation removes energy: Qd . dq <= 0", power.passed, d.str()};
+}
+
+bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::string& where) {
     const unsigned n = M.rows();
     Sampler rng{20261214};
     GiNaC::exmap values = model.parameter_values();
@@ -130,6 +141,10 @@ std::vector<CheckResult> structural_checks(const Model& model, const Mechanics& 
 
     matrix lhs = mech.M.mul(qddot).add(mech.C.mul(qdot)).add(mech.G).sub(mech.Q);
     out.push_back(symbolic("M ddq + C dq + G - Q = Euler-Lagrange residual", trig, lhs.sub(mech.euler_lagrange.sub(mech.Q))));
+    // Only for models with dissipation: the reports of the others stay as they were.
+    bool dissipative = false;
+    for (unsigned i = 0; i < n; ++i) dissipative = dissipative || !mech.Qd(i, 0).is_zero();
+    if (dissipative) out.push_back(dissipation_check(model));
     return out;
 }
 
