@@ -146,7 +146,8 @@ DERIVE_HOST_DEVICE inline void forward_dynamics(const Params<T>& p, const T* q, 
     ddq[1] = x_1;
 }
 
-/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq.
+/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) - Qd(q, dq) that the inputs must supply
+/// to produce ddq (Qd: dissipative_forces).
 template <class T>
 DERIVE_HOST_DEVICE inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q) noexcept {
     using std::sin;
@@ -167,6 +168,17 @@ DERIVE_HOST_DEVICE inline void inverse_dynamics(const Params<T>& p, const T* q, 
     const T t0_p6 = t0_4*t0_p0;
     Q[0] = T(2.0)*p.I1*t0_p7 + T(2.0)*t0_p2*t0_p7 + ddq[0]*p.I0 + ddq[0]*p.Ia + ddq[0]*p.L0*p.L0*p.m1 + ddq[1]*t0_p8 + p.I1*t0_p3 + t0_p2*t0_p3 - T(2.0)*p.Ia*t0_p7 - dq[1]*dq[1]*t0_1*t0_p5 - p.Ia*t0_p3;
     Q[1] = ddq[0]*t0_p8 + ddq[1]*p.I1 + ddq[1]*t0_p2 + p.Ia*t0_p6 - p.I1*t0_p6 - p.g*t0_1*t0_p1 - t0_p2*t0_p6;
+}
+
+/// Dissipative generalized forces Qd(q, dq) [nq]: viscous damping, Coulomb friction smoothed as
+/// Fc dq/sqrt(dq^2 + eps^2), and -dR/ddq of the dissipation function R; Qd . dq <= 0.
+template <class T>
+inline void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Qd) noexcept {
+    static_cast<void>(p);
+    static_cast<void>(q);
+    static_cast<void>(dq);
+    Qd[0] = T(0.0);
+    Qd[1] = T(0.0);
 }
 
 /// Kinetic energy K(q, dq) [J].

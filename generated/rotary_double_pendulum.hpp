@@ -542,7 +542,8 @@ DERIVE_HOST_DEVICE inline void forward_dynamics(const Params<T>& p, const T* q, 
     ddq[2] = t188;
 }
 
-/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) that produce ddq (RNEA).
+/// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) - Qd(q, dq) that the inputs must supply
+/// to produce ddq (Qd: dissipative_forces).
 template <class T>
 DERIVE_HOST_DEVICE inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q) noexcept {
     using std::sin;
@@ -703,6 +704,18 @@ DERIVE_HOST_DEVICE inline void inverse_dynamics(const Params<T>& p, const T* q, 
     Q[0] = t152;
     Q[1] = -t143;
     Q[2] = -t128;
+}
+
+/// Dissipative generalized forces Qd(q, dq) [nq]: viscous damping, Coulomb friction smoothed as
+/// Fc dq/sqrt(dq^2 + eps^2), and -dR/ddq of the dissipation function R; Qd . dq <= 0.
+template <class T>
+inline void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Qd) noexcept {
+    static_cast<void>(p);
+    static_cast<void>(q);
+    static_cast<void>(dq);
+    Qd[0] = T(0.0);
+    Qd[1] = T(0.0);
+    Qd[2] = T(0.0);
 }
 
 /// Kinetic energy K(q, dq) [J].

@@ -245,7 +245,20 @@ PYBIND11_MODULE(DERIVE_MODEL_NAMESPACE, m) {
             for (py::ssize_t k = 0; k < call.count(); ++k) model::inverse_dynamics(p, aq.at(k), adq.at(k), addq.at(k), out_at(out, k, nq));
             return out;
         },
-        py::arg("q"), py::arg("dq"), py::arg("ddq"), p_default, "M ddq + C dq + G: the generalized forces, shape (nq,) or (N, nq).");
+        py::arg("q"), py::arg("dq"), py::arg("ddq"), p_default,
+        "M ddq + C dq + G - Qd: the generalized forces the inputs must supply, shape (nq,) or (N, nq).");
+    m.def(
+        "dissipative_forces",
+        [](py::handle q, py::handle dq, const Params& p) {
+            Call call;
+            const Argument& aq = call.add(q, "q", nq);
+            const Argument& adq = call.add(dq, "dq", nq);
+            auto out = call.output({nq});
+            for (py::ssize_t k = 0; k < call.count(); ++k) model::dissipative_forces(p, aq.at(k), adq.at(k), out_at(out, k, nq));
+            return out;
+        },
+        py::arg("q"), py::arg("dq"), p_default,
+        "Qd(q, dq): damping, smoothed Coulomb friction and -dR/ddq, shape (nq,) or (N, nq); Qd . dq <= 0.");
     m.def(
         "kinetic_energy",
         [](py::handle q, py::handle dq, const Params& p) {

@@ -92,3 +92,4 @@ include(runtime_tests.cmake)      # runtime, examples, control
 include(urdf_tests.cmake)         # URDF import and real robots
 include(packaging_tests.cmake)    # install, find_package, subprojects, Python, reports
 include(c_emitter_tests.cmake)    # C output, the CUDA macro
+include(dissipation_tests.cmake)  # friction, damping and input maps

@@ -13,6 +13,7 @@
         NS::gravity(p, x, v);                                                                   \
         NS::forward_dynamics(p, x, x + NS::nq, u, v);                                           \
         NS::inverse_dynamics(p, x, x + NS::nq, x, v);                                           \
+        NS::dissipative_forces(p, x, x + NS::nq, v);                                            \
         T e = NS::kinetic_energy(p, x, x + NS::nq) + NS::potential_energy(p, x);                \
         static_cast<void>(e);                                                                   \
         NS::rhs(p, x, u, dx);                                                                   \

@@ -14,6 +14,7 @@
 #include <random>
 
 #include "diagnostics.hpp"
+#include "model_file.hpp"
 #include "test_support.hpp"
 #include "urdf_import.hpp"
 
@@ -192,11 +193,22 @@ TEST_CASE("document order, not urdfdom's alphabetical maps, and literals, limits
     CHECK(str(arm["origin"]["xyz"][0].node()) == "0");
     CHECK(str(slider["origin"]["xyz"][2].node()) == "0");
     CHECK_FALSE(t["parameters"].as_table()->contains("x_zeta"));
-    // The dropped damping: one warning with its line, and a comment in the file.
+    // <dynamics damping friction>: the coordinate's damping and smoothed Coulomb friction, their
+    // values as parameters, and one warning with its line on the smoothing.
     REQUIRE(f.warnings.size() == 1);
-    CHECK(f.warnings[0] == data("features.urdf") + ":13:5: warning: joint '/zeta': damping 0.5 and friction 0.1 dropped: "
-                                                   "the model file cannot express dissipation yet");
-    CHECK(f.model_toml.find("# dynamics dropped") != std::string::npos);
+    CHECK(f.warnings[0] == data("features.urdf") + ":13:5: warning: joint '/zeta': friction 0.1 becomes Coulomb friction "
+                                                   "smoothed over 0.01 rad/s (parameter eps_zeta of the model; URDF's is a hard step)");
+    const toml::table& zeta = *t["coordinates"][0].as_table();
+    CHECK(zeta["damping"].value<std::string>() == "b_zeta");
+    CHECK(zeta["coulomb"].value<std::string>() == "fc_zeta");
+    CHECK(zeta["coulomb_smoothing"].value<std::string>() == "eps_zeta");
+    CHECK(t["parameters"]["b_zeta"]["value"].value<double>() == 0.5);
+    CHECK(t["parameters"]["fc_zeta"]["value"].value<double>() == 0.1);
+    CHECK(t["parameters"]["eps_zeta"]["value"].value<double>() == derive::urdf_coulomb_smoothing);
+    CHECK_FALSE(t["coordinates"][1].as_table()->contains("damping"));  // /alpha has no <dynamics>
+    const derive::Model model = derive::load_model_text(f.model_toml, "features.toml");
+    CHECK(model.coordinates[0].damping == model.symbols().at("b_zeta"));
+    CHECK(model.coordinates[0].coulomb == model.symbols().at("fc_zeta"));
     CHECK(f.model_toml.find("# safety_controller") != std::string::npos);
     // Meshes are never opened (package://nowhere resolves nowhere) and leave no trace.
     CHECK(f.model_toml.find("nowhere") == std::string::npos);
@@ -231,8 +243,8 @@ TEST_CASE("derive import writes the model file and prints the mapping, and a fil
     CHECK(k.status == 0);
     CHECK(read_file(dir + "/kr5.toml").find("name = \"kr5\"") != std::string::npos);
     RunResult w = run(derive_binary() + " import '" + data("features.urdf") + "' -o '" + dir + "/f.toml'", " 2>&1 >/dev/null");
-    CHECK(w.out == data("features.urdf") + ":13:5: warning: joint '/zeta': damping 0.5 and friction 0.1 dropped: "
-                                           "the model file cannot express dissipation yet\n");
+    CHECK(w.out == data("features.urdf") + ":13:5: warning: joint '/zeta': friction 0.1 becomes Coulomb friction "
+                                           "smoothed over 0.01 rad/s (parameter eps_zeta of the model; URDF's is a hard step)\n");
 }
 
 TEST_CASE("each bad URDF in tests/data/urdf/bad gets its one message at its line, and nothing is written") {
@@ -289,8 +301,8 @@ TEST_CASE("the KR5 cut at 200 places and with bytes flipped: an InputError with 
 TEST_CASE("derive generate of a URDF prints its warnings once, and later messages point at URDF lines") {
     std::string dir = temp_folder("urdf-generate-warn");
     RunResult w = run(derive_binary() + " generate '" + data("features.urdf") + "' -o '" + dir + "' --formulation recursive", " 2>&1 >/dev/null");
-    CHECK(w.out == data("features.urdf") + ":13:5: warning: joint '/zeta': damping 0.5 and friction 0.1 dropped: "
-                                           "the model file cannot express dissipation yet\n");
+    CHECK(w.out == data("features.urdf") + ":13:5: warning: joint '/zeta': friction 0.1 becomes Coulomb friction "
+                                           "smoothed over 0.01 rad/s (parameter eps_zeta of the model; URDF's is a hard step)\n");
     // A message from past the importer (here: the symbolic form of the 7-joint WAM is too large
     // for diff) names a line of the URDF that holds a link or a joint, not a line of the imported text.
     RunResult d = run(derive_binary() + " diff '" + wam_path + "' '" + wam_path + "'");

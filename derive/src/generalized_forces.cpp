@@ -76,7 +76,7 @@ DissipationPower dissipation_power(const Model& model, int samples) {
             std::ostringstream where;
             where << "at";
             for (const Coordinate& c : model.coordinates)
-                where << " " << c.name << " = " << GiNaC::ex_to<GiNaC::numeric>(at[c.q]).to_double() << ", d" << c.name << " = "
+                where << (&c == &model.coordinates.front() ? " " : ", ") << c.name << " = " << GiNaC::ex_to<GiNaC::numeric>(at[c.q]).to_double() << ", d" << c.name << " = "
                       << GiNaC::ex_to<GiNaC::numeric>(at[c.dq]).to_double();
             result.largest = relative;
             result.where = where.str();

@@ -577,9 +577,12 @@ private:
             const urdf::Pose& o = info.joint->parent_to_joint_origin_transform;
             for (double v : {o.position.x, o.position.y, o.position.z, o.rotation.x, o.rotation.y, o.rotation.z, o.rotation.w})
                 if (!std::isfinite(v)) throw InputError(pos(e.child("origin")), joint_what(j) + " origin is not finite");
-            if (const auto& d = info.joint->dynamics; d && (d->damping != 0 || d->friction != 0))
-                warn(e.child("dynamics"), joint_what(j) + ": damping " + number(d->damping) + " and friction " + number(d->friction) +
-                                              " dropped: the model file cannot express dissipation yet");
+            // <dynamics damping> is viscous damping as it is; friction is URDF's hard ±f, which
+            // the model smooths (say so once).
+            if (const auto& d = info.joint->dynamics; d && d->friction != 0 && info.moving)
+                warn(e.child("dynamics"), joint_what(j) + ": friction " + number(d->friction) + " becomes Coulomb friction smoothed over " +
+                                              number(urdf_coulomb_smoothing) + (info.joint->type == urdf::Joint::PRISMATIC ? " m/s" : " rad/s") +
+                                              " (parameter eps_" + urdf_identifier(j, "j") + " of the model; URDF's is a hard step)");
         }
         std::size_t moving = 0;
         for (const auto& [name, info] : joints_) moving += info.moving;
@@ -745,9 +748,22 @@ private:
             b.at(joint_line) << "# safety_controller (data, not dynamics): soft_lower_limit " << number(J.safety->soft_lower_limit)
               << ", soft_upper_limit " << number(J.safety->soft_upper_limit) << ", k_position " << number(J.safety->k_position)
               << ", k_velocity " << number(J.safety->k_velocity) << "\n";
-        if (J.dynamics && (J.dynamics->damping != 0 || J.dynamics->friction != 0))
-            b.at(joint_line) << "# dynamics dropped (no dissipation in the model file yet): damping " << number(J.dynamics->damping)
-              << ", friction " << number(J.dynamics->friction) << "\n";
+        if (joint.moving && J.dynamics && (J.dynamics->damping != 0 || J.dynamics->friction != 0)) {
+            // <dynamics damping friction>: the coordinate's viscous damping and smoothed Coulomb friction.
+            const bool prismatic = J.type == urdf::Joint::PRISMATIC;
+            const XmlElement* dx = joint.xml->child("dynamics");
+            std::string keys;
+            if (J.dynamics->damping != 0)
+                keys += ", damping = " + value(J.dynamics->damping, "b_" + jid, prismatic ? "N*s/m" : "N*m*s/rad",
+                                               jname + " viscous damping (<dynamics damping>)", dx);
+            if (J.dynamics->friction != 0) {
+                keys += ", coulomb = " + value(J.dynamics->friction, "fc_" + jid, prismatic ? "N" : "N*m",
+                                               jname + " Coulomb friction (<dynamics friction>)", dx);
+                keys += ", coulomb_smoothing = " + value(urdf_coulomb_smoothing, "eps_" + jid, prismatic ? "m/s" : "rad/s",
+                                                         jname + " velocity over which its friction changes sign (not in URDF: assumed)", dx);
+            }
+            dissipation_keys_[jid] = keys;
+        }
 
         const urdf::Pose& o = J.parent_to_joint_origin_transform;
         std::array<double, 3> rpy = origin_rpy(joint.xml->child("origin"), o.rotation);
@@ -863,7 +879,7 @@ private:
             bool prismatic = info.joint->type == urdf::Joint::PRISMATIC;
             text.at(info.xml->line) << "    { name = " << quoted(info.id) << ", unit = \"" << (prismatic ? "m" : "rad") << "\", description = "
                 << quoted("URDF joint " + printable(j) + " (" + (prismatic ? "prismatic" : info.joint->type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute") + ")")
-                << " },\n";
+                << dissipation_keys_[info.id] << " },\n";
         }
         text.at(0) << "]\ngravity = [\"0\", \"0\", \"-g\"]\n\n[parameters]\n";
         text.at(0) << "g = { value = 9.81, unit = \"m/s^2\", description = \"gravitational acceleration along -z of the world (URDF states none)\" }\n";
@@ -896,6 +912,7 @@ private:
     urdf::ModelInterfaceSharedPtr model_;
     std::map<std::string, std::string> claimed_;
     std::vector<std::pair<std::string, std::vector<Param>>> params_;  // grouped by joint or link, in body order
+    std::map<std::string, std::string> dissipation_keys_;  // by coordinate: ", damping = ..., coulomb = ..." from <dynamics>
     UrdfImport result_;
 };
 

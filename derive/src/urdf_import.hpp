@@ -7,6 +7,10 @@
 
 namespace derive {
 
+/// The velocity over which a URDF joint's <dynamics friction> (a hard ±f) changes sign in the
+/// model's smoothed Coulomb friction f v/√(v² + ε²), in rad/s or m/s: the parameter eps_<joint>.
+inline constexpr double urdf_coulomb_smoothing = 0.01;
+
 /// One renamed or mapped name: URDF's spelling, what it became, and of what kind
 /// ("robot", "joint", "link"); for a moving joint `to` is the coordinate (its input is
 /// tau_<coordinate>).

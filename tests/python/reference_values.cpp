@@ -19,7 +19,7 @@ void print(const double* v, int n) {
 int main() {
     constexpr int nq = model::nq, nu = model::nu, nx = model::nx;
     model::Params<double> p;
-    std::vector<double> x(nx), u(nu + 1), M(nq * nq), C(nq * nq), G(nq), ddq(nq), Q(nq), dx(nx), A(nx * nx), B(nx * nu + 1);
+    std::vector<double> x(nx), u(nu + 1), M(nq * nq), C(nq * nq), G(nq), ddq(nq), Q(nq), Qd(nq), dx(nx), A(nx * nx), B(nx * nu + 1);
     while (true) {
         for (double& v : x)
             if (!(std::cin >> v)) return 0;
@@ -30,6 +30,7 @@ int main() {
         model::gravity(p, q, G.data());
         model::forward_dynamics(p, q, dq, u.data(), ddq.data());
         model::inverse_dynamics(p, q, dq, ddq.data(), Q.data());
+        model::dissipative_forces(p, q, dq, Qd.data());
         double K = model::kinetic_energy(p, q, dq), U = model::potential_energy(p, q);
         model::rhs(p, x.data(), u.data(), dx.data());
         model::rhs_jacobian(p, x.data(), u.data(), A.data(), B.data());
@@ -38,6 +39,7 @@ int main() {
         print(G.data(), nq);
         print(ddq.data(), nq);
         print(Q.data(), nq);
+        print(Qd.data(), nq);
         print(&K, 1);
         print(&U, 1);
         print(dx.data(), nx);

@@ -54,10 +54,10 @@ def test_values_equal_the_cpp_headers(model):
     ours = np.hstack([
         model.mass_matrix(q).transpose(0, 2, 1).reshape(len(x), -1),  # column-major, as the header
         model.coriolis_matrix(q, dq).transpose(0, 2, 1).reshape(len(x), -1),
-        model.gravity(q), ddq, model.inverse_dynamics(q, dq, ddq),
+        model.gravity(q), ddq, model.inverse_dynamics(q, dq, ddq), model.dissipative_forces(q, dq),
         model.kinetic_energy(q, dq)[:, None], model.potential_energy(q)[:, None],
         model.rhs(x, u), A.transpose(0, 2, 1).reshape(len(x), -1), B.transpose(0, 2, 1).reshape(len(x), -1)])
-    assert ours.shape == ref.shape == (50, 2 * nq * nq + 3 * nq + 2 + nx + nx * nx + nx * nu)
+    assert ours.shape == ref.shape == (50, 2 * nq * nq + 4 * nq + 2 + nx + nx * nx + nx * nu)
     np.testing.assert_allclose(ours, ref, rtol=1e-15, atol=1e-15)
 
 

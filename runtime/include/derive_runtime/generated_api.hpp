@@ -30,6 +30,10 @@
             NS::inverse_dynamics(p, q, dq, ddq, Q);                                                            \
         }                                                                                                      \
         template <class T>                                                                                     \
+        static void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Qd) {                   \
+            NS::dissipative_forces(p, q, dq, Qd);                                                              \
+        }                                                                                                      \
+        template <class T>                                                                                     \
         static T kinetic_energy(const Params<T>& p, const T* q, const T* dq) { return NS::kinetic_energy(p, q, dq); } \
         template <class T>                                                                                     \
         static T potential_energy(const Params<T>& p, const T* q) { return NS::potential_energy(p, q); }      \
