@@ -11,6 +11,7 @@
 #include "derive_runtime/model.hpp"
 #include "derive_runtime/simulate.hpp"
 #include "furuta_full.hpp"
+#include "furuta_rig.hpp"
 #include "furuta_paper.hpp"
 #include "mujoco_furuta.hpp"
 
@@ -149,4 +150,28 @@ TEST_CASE("the paper experiment: the full model follows MuJoCo, the paper's mode
     // than both integrators' errors: at least 1000 times the tolerance.
     CHECK(paper_vs_mujoco > 1000 * tolerance);
     CHECK(paper_vs_mujoco_1s > 100 * tolerance);
+}
+
+// Issue 11: MuJoCo's joint damping against the model's `damping`, and its motor driven by the
+// torque the DC motor gives (kt (V - ke dtheta0)/R, computed here by hand) against furuta_rig's
+// voltage input. MuJoCo's frictionloss is a hard constraint, unlike the smoothed Coulomb
+// friction, so only viscous damping is compared.
+TEST_CASE("furuta_rig: viscous damping and the DC motor equal MuJoCo's joint damping and motor torque") {
+    furuta_rig::Params<double> p;
+    p.Ia = axial;
+    validation::MujocoFuruta mj(machine(), 1e-4);
+    mj.set_damping(p.b0, p.b1);
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-5, 5), volts(-10, 10);
+    double worst = 0;
+    for (int s = 0; s < 50; ++s) {
+        double q[2] = {angle(rng), angle(rng)}, dq[2] = {rate(rng), rate(rng)}, V = volts(rng), ddq[2], ddq_mj[2];
+        furuta_rig::forward_dynamics(p, q, dq, &V, ddq);
+        mj.accelerations(q, dq, p.kt * (V - p.ke * dq[0]) / p.R, ddq_mj);
+        double scale = 1 + std::max(std::fabs(ddq_mj[0]), std::fabs(ddq_mj[1]));
+        worst = std::max({worst, rel(ddq[0], ddq_mj[0], scale), rel(ddq[1], ddq_mj[1], scale)});
+    }
+    std::printf("furuta_rig vs MuJoCo with damping and the motor torque: largest relative difference in ddq %.2e\n", worst);
+    // As for M and the bias above: two exact computations in double, 1e-10 with margin.
+    CHECK(worst <= 1e-10);
 }

@@ -1,4 +1,4 @@
-// MJCF text, loading, and the three queries: mass matrix, bias forces, a simulation.
+// MJCF text, loading, and the queries: mass matrix, bias forces, accelerations (with damping), a simulation.
 #include "mujoco_furuta.hpp"
 
 #include <mujoco/mujoco.h>
@@ -86,6 +86,23 @@ void MujocoFuruta::bias(const double* q, const double* dq, double* h) {
     mj_forward(impl_->model, d);
     h[0] = d->qfrc_bias[0];
     h[1] = d->qfrc_bias[1];
+}
+
+void MujocoFuruta::set_damping(double b0, double b1) {
+    impl_->model->dof_damping[0] = b0;
+    impl_->model->dof_damping[1] = b1;
+}
+
+void MujocoFuruta::accelerations(const double* q, const double* dq, double torque, double* ddq) {
+    mjData* d = impl_->data;
+    d->qpos[0] = q[0];
+    d->qpos[1] = q[1];
+    d->qvel[0] = dq[0];
+    d->qvel[1] = dq[1];
+    d->ctrl[0] = torque;
+    mj_forward(impl_->model, d);
+    ddq[0] = d->qacc[0];
+    ddq[1] = d->qacc[1];
 }
 
 MujocoTrajectory MujocoFuruta::simulate(const std::vector<double>& x0, double t_end, double dt_out, double t_step, double torque) {

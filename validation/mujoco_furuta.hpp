@@ -34,6 +34,11 @@ public:
     void mass_matrix(const double* q, double* M);
     /// qfrc_bias = C(q, dq) dq + G(q).
     void bias(const double* q, const double* dq, double* h);
+    /// Viscous damping of the two hinges (MuJoCo's joint `damping`, qfrc_passive = -b dq); 0 as built.
+    void set_damping(double b0, double b1);
+    /// qacc from mj_forward with `torque` on the arm's motor (damping included: RK4 applies it
+    /// explicitly, unlike the Euler integrator's implicit damping).
+    void accelerations(const double* q, const double* dq, double torque, double* ddq);
     /// The paper's experiment with MuJoCo's RK4 at the model's time step: at rest from x0,
     /// torque 0 until t_step and `torque` after, samples every dt_out (a multiple of the step).
     MujocoTrajectory simulate(const std::vector<double>& x0, double t_end, double dt_out, double t_step, double torque);
