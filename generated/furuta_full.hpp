@@ -173,7 +173,7 @@ DERIVE_HOST_DEVICE inline void inverse_dynamics(const Params<T>& p, const T* q, 
 /// Dissipative generalized forces Qd(q, dq) [nq]: viscous damping, Coulomb friction smoothed as
 /// Fc dq/sqrt(dq^2 + eps^2), and -dR/ddq of the dissipation function R; Qd . dq <= 0.
 template <class T>
-inline void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Qd) noexcept {
+DERIVE_HOST_DEVICE inline void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Qd) noexcept {
     static_cast<void>(p);
     static_cast<void>(q);
     static_cast<void>(dq);

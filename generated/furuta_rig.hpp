@@ -14,6 +14,16 @@
 
 #include <cmath>
 
+// Every function is usable in CUDA device code: nvcc defines __CUDACC__ (define
+// DERIVE_HOST_DEVICE yourself to override).
+#ifndef DERIVE_HOST_DEVICE
+#ifdef __CUDACC__
+#define DERIVE_HOST_DEVICE __host__ __device__
+#else
+#define DERIVE_HOST_DEVICE
+#endif
+#endif
+
 namespace furuta_rig {
 
 constexpr int nq = 2;
@@ -48,7 +58,7 @@ struct Params {
 
 /// Parameter number i (in parameter_names order), or nullptr.
 template <class T>
-inline T* parameter(Params<T>& p, int i) noexcept {
+DERIVE_HOST_DEVICE inline T* parameter(Params<T>& p, int i) noexcept {
     switch (i) {
         case 0: return &p.I0;
         case 1: return &p.I1;
@@ -69,7 +79,7 @@ inline T* parameter(Params<T>& p, int i) noexcept {
 
 /// Mass matrix M(q) [nq × nq], symmetric positive definite.
 template <class T>
-inline void mass_matrix(const Params<T>& p, const T* q, T* M) noexcept {
+DERIVE_HOST_DEVICE inline void mass_matrix(const Params<T>& p, const T* q, T* M) noexcept {
     using std::sin;
     using std::cos;
     const T t0_0 = sin(q[1]);
@@ -86,7 +96,7 @@ inline void mass_matrix(const Params<T>& p, const T* q, T* M) noexcept {
 
 /// Coriolis matrix C(q, dq) [nq × nq] from the Christoffel symbols of M: dM/dt - 2C is skew.
 template <class T>
-inline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) noexcept {
+DERIVE_HOST_DEVICE inline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) noexcept {
     using std::sin;
     using std::cos;
     const T t0_0 = cos(q[1]);
@@ -107,7 +117,7 @@ inline void coriolis_matrix(const Params<T>& p, const T* q, const T* dq, T* C) n
 
 /// Gravity vector G(q) = dU/dq [nq].
 template <class T>
-inline void gravity(const Params<T>& p, const T* q, T* G) noexcept {
+DERIVE_HOST_DEVICE inline void gravity(const Params<T>& p, const T* q, T* G) noexcept {
     using std::sin;
     const T t0_0 = sin(q[1]);
     G[0] = T(0.0);
@@ -116,7 +126,7 @@ inline void gravity(const Params<T>& p, const T* q, T* G) noexcept {
 
 /// Accelerations ddq [nq] solving M(q) ddq = Q(u) - C(q, dq) dq - G(q).
 template <class T>
-inline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {
+DERIVE_HOST_DEVICE inline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const T* u, T* ddq) noexcept {
     using std::sin;
     using std::cos;
     const T t0_p3 = p.l1*p.m1;
@@ -151,7 +161,7 @@ inline void forward_dynamics(const Params<T>& p, const T* q, const T* dq, const 
 /// Generalized forces Q [nq] = M(q) ddq + C(q, dq) dq + G(q) - Qd(q, dq) that the inputs must supply
 /// to produce ddq (Qd: dissipative_forces).
 template <class T>
-inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q) noexcept {
+DERIVE_HOST_DEVICE inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const T* ddq, T* Q) noexcept {
     using std::sin;
     using std::cos;
     const T t0_p4 = dq[0]*dq[1];
@@ -175,7 +185,7 @@ inline void inverse_dynamics(const Params<T>& p, const T* q, const T* dq, const 
 /// Dissipative generalized forces Qd(q, dq) [nq]: viscous damping, Coulomb friction smoothed as
 /// Fc dq/sqrt(dq^2 + eps^2), and -dR/ddq of the dissipation function R; Qd . dq <= 0.
 template <class T>
-inline void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Qd) noexcept {
+DERIVE_HOST_DEVICE inline void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Qd) noexcept {
     static_cast<void>(q);
     Qd[0] = -dq[0]*p.b0;
     Qd[1] = -dq[1]*p.b1;
@@ -183,7 +193,7 @@ inline void dissipative_forces(const Params<T>& p, const T* q, const T* dq, T* Q
 
 /// Kinetic energy K(q, dq) [J].
 template <class T>
-inline T kinetic_energy(const Params<T>& p, const T* q, const T* dq) noexcept {
+DERIVE_HOST_DEVICE inline T kinetic_energy(const Params<T>& p, const T* q, const T* dq) noexcept {
     using std::sin;
     using std::cos;
     const T t0_0 = dq[0]*dq[0];
@@ -200,7 +210,7 @@ inline T kinetic_energy(const Params<T>& p, const T* q, const T* dq) noexcept {
 
 /// Potential energy U(q) [J].
 template <class T>
-inline T potential_energy(const Params<T>& p, const T* q) noexcept {
+DERIVE_HOST_DEVICE inline T potential_energy(const Params<T>& p, const T* q) noexcept {
     using std::cos;
     const T t0_0 = cos(q[1]);
     const T energy = p.g*p.l1*p.m1*t0_0;
@@ -209,14 +219,14 @@ inline T potential_energy(const Params<T>& p, const T* q) noexcept {
 
 /// State derivative dx = f(x, u) [nx] for x = [q; dq].
 template <class T>
-inline void rhs(const Params<T>& p, const T* x, const T* u, T* dx) noexcept {
+DERIVE_HOST_DEVICE inline void rhs(const Params<T>& p, const T* x, const T* u, T* dx) noexcept {
     for (int i = 0; i < nq; ++i) dx[i] = x[nq + i];
     forward_dynamics(p, x, x + nq, u, dx + nq);
 }
 
 /// Jacobians of rhs: A = df/dx [nx × nx] and B = df/du [nx × nu], column-major.
 template <class T>
-inline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B) noexcept {
+DERIVE_HOST_DEVICE inline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B) noexcept {
     using std::sin;
     using std::cos;
     const T t0_p5 = x[2]*x[3];
@@ -268,10 +278,10 @@ inline void rhs_jacobian(const Params<T>& p, const T* x, const T* u, T* A, T* B)
     const T s1_0 = T(2.0)*t0_p13 + T(2.0)*t0_p7*x[3] - T(2.0)*t0_p10 - T(2.0)*t0_p18;
     const T s1_1 = -p.b1;
     const T w0_0 = t0_p6;
-    for (int i = 0; i < nx * nx; ++i) A[i] = T(0);
-    for (int i = 0; i < nx * nu; ++i) B[i] = T(0);
-    A[8] = T(1);
-    A[13] = T(1);
+    for (int i = 0; i < nx * nx; ++i) A[i] = T(0.0);
+    for (int i = 0; i < nx * nu; ++i) B[i] = T(0.0);
+    A[8] = T(1.0);
+    A[13] = T(1.0);
     const T ys0_0 = i_0_0*s0_0 + i_0_1*s0_1;
     const T ys0_1 = i_0_1*s0_0 + i_1_1*s0_1;
     A[10] = ys0_0;
