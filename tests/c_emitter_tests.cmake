@@ -8,6 +8,9 @@ set(derive_c_models
   ${PROJECT_SOURCE_DIR}/derive/models/furuta_full.toml
   ${PROJECT_SOURCE_DIR}/derive/models/furuta_tree.toml
   ${PROJECT_SOURCE_DIR}/derive/models/rotary_double_pendulum.toml
+  ${PROJECT_SOURCE_DIR}/derive/models/furuta_rig.toml             # damping and a DC motor's input map
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/damped_pendulum.toml           # smoothed Coulomb friction (sqrt, pow)
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/chain_planar_9_driven.toml     # loop form with input maps and dissipation
   ${CMAKE_CURRENT_SOURCE_DIR}/data/slider.toml                    # one coordinate; energies miss arguments
   ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum.toml      # world form, nq = 3
   ${CMAKE_CURRENT_SOURCE_DIR}/data/cart_double_pendulum_tree.toml # tree with a prismatic joint: recursive

@@ -17,12 +17,18 @@
 #include "cart_double_pendulum.hpp"
 #include "cart_double_pendulum_tree.h"
 #include "cart_double_pendulum_tree.hpp"
+#include "chain_planar_9_driven.h"
+#include "chain_planar_9_driven.hpp"
 #include "chain_spatial_12.h"
 #include "chain_spatial_12.hpp"
+#include "damped_pendulum.h"
+#include "damped_pendulum.hpp"
 #include "furuta_full.h"
 #include "furuta_full.hpp"
 #include "furuta_paper.h"
 #include "furuta_paper.hpp"
+#include "furuta_rig.h"
+#include "furuta_rig.hpp"
 #include "furuta_tree.h"
 #include "furuta_tree.hpp"
 #include "rotary_double_pendulum.h"
@@ -68,6 +74,12 @@ using namespace test_support;
         static void inverse_dynamics(const C& p, const double* q, const double* dq, const double* a, double* Q) {               \
             NS##_inverse_dynamics(&p, q, dq, a, Q);                                                                             \
         }                                                                                                                       \
+        static void dissipative_forces(const Cpp& p, const double* q, const double* dq, double* Qd) {                          \
+            NS::dissipative_forces(p, q, dq, Qd);                                                                               \
+        }                                                                                                                       \
+        static void dissipative_forces(const C& p, const double* q, const double* dq, double* Qd) {                            \
+            NS##_dissipative_forces(&p, q, dq, Qd);                                                                             \
+        }                                                                                                                       \
         static double kinetic_energy(const Cpp& p, const double* q, const double* dq) { return NS::kinetic_energy(p, q, dq); } \
         static double kinetic_energy(const C& p, const double* q, const double* dq) { return NS##_kinetic_energy(&p, q, dq); } \
         static double potential_energy(const Cpp& p, const double* q) { return NS::potential_energy(p, q); }                    \
@@ -92,6 +104,9 @@ DERIVE_MODEL_PAIR(cart_double_pendulum_tree, CART_DOUBLE_PENDULUM_TREE)
 DERIVE_MODEL_PAIR(chain_spatial_12, CHAIN_SPATIAL_12)
 DERIVE_MODEL_PAIR(urdf_features, URDF_FEATURES)
 DERIVE_MODEL_PAIR(tree_branched_9, TREE_BRANCHED_9)
+DERIVE_MODEL_PAIR(furuta_rig, FURUTA_RIG)
+DERIVE_MODEL_PAIR(damped_pendulum, DAMPED_PENDULUM)
+DERIVE_MODEL_PAIR(chain_planar_9_driven, CHAIN_PLANAR_9_DRIVEN)
 
 namespace {
 
@@ -169,6 +184,9 @@ void compare(const char* name) {
         Pair::inverse_dynamics(pp, q, dq, ddq.data(), a.data());
         Pair::inverse_dynamics(pc, q, dq, ddq.data(), b.data());
         record("inverse_dynamics", a, b);
+        Pair::dissipative_forces(pp, q, dq, a.data());
+        Pair::dissipative_forces(pc, q, dq, b.data());
+        record("dissipative_forces", a, b);
         record("kinetic_energy", {Pair::kinetic_energy(pp, q, dq)}, {Pair::kinetic_energy(pc, q, dq)});
         record("potential_energy", {Pair::potential_energy(pp, q)}, {Pair::potential_energy(pc, q)});
         a.assign(nx, 0), b.assign(nx, 0);
@@ -239,6 +257,12 @@ TEST_CASE("the C loop form along a branched tree: rhs_jacobian equals central di
         INFO("sample ", sample, ": largest difference ", worst, " of largest entry ", scale);
         CHECK(worst <= 1e-6 * scale);
     }
+}
+
+TEST_CASE("C99 output equals the C++ header: dissipation and input maps (furuta_rig, smoothed Coulomb friction, 9-joint loop form)") {
+    compare<furuta_rig_pair>("furuta_rig");
+    compare<damped_pendulum_pair>("damped_pendulum");
+    compare<chain_planar_9_driven_pair>("chain_planar_9_driven");
 }
 
 TEST_CASE("derive generate --c writes identical bytes in two processes, folders and locales") {

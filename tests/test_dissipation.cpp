@@ -252,3 +252,23 @@ TEST_CASE("equations and structural checks of a model with dissipation and input
     CHECK(GiNaC::expand(mech.Q(1, 0) - Q1).is_zero());
     CHECK(GiNaC::expand(mech.Qu(0, 0) - (sym.at("N") * sym.at("tau_m") - sym.at("tau"))).is_zero());
 }
+
+TEST_CASE("derive equations prints Q, its parts and R in text, LaTeX and HTML") {
+    using test_support::derive_binary;
+    using test_support::run;
+    const std::string model = test_support::source_path("tests/data/damped_pendulum.toml");
+    auto text = run(derive_binary() + " equations '" + model + "'");
+    REQUIRE(text.status == 0);
+    // Expanded, not under a common denominator.
+    CHECK(text.out.find("Q_u = kt*V/Rm - dth*ke*kt/Rm") != std::string::npos);
+    CHECK(text.out.find("Q_d = -b*dth - c*dth^3 - dth*Fc/sqrt(dth^2 + eps^2)") != std::string::npos);
+    CHECK(text.out.find("R = c*dth^4/4") != std::string::npos);
+    auto latex = run(derive_binary() + " equations '" + model + "' --format latex");
+    REQUIRE(latex.status == 0);
+    CHECK(latex.out.find("Q_d = ") != std::string::npos);
+    CHECK(latex.out.find("\\sqrt{") != std::string::npos);
+    auto html = run(derive_binary() + " equations '" + model + "' --format html");
+    REQUIRE(html.status == 0);
+    CHECK(html.out.find("<msub><mi>Q</mi><mi>d</mi></msub><mo>=</mo>") != std::string::npos);
+    CHECK(html.out.find("Dissipation function") != std::string::npos);
+}

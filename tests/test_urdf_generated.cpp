@@ -66,10 +66,13 @@ Errors compare(const std::string& path, int states, unsigned seed) {
         e.h = std::max(e.h, rel(h, hm));
         e.ref_M = std::max(e.ref_M, rel(M, urdf_reference::mass_matrix(tree, q)));
         e.ref_h = std::max(e.ref_h, rel(h, urdf_reference::bias(tree, q, dq)));
+        // <dynamics damping friction> (features.urdf) acts through Qd, which MuJoCo's qfrc_bias leaves out.
+        Eigen::VectorXd Qd(n);
+        Api::dissipative_forces(p, q.data(), dq.data(), Qd.data());
         Api::inverse_dynamics(p, q.data(), dq.data(), ddq.data(), Q.data());
-        e.id = std::max(e.id, rel(Q, Mm * ddq + hm));
+        e.id = std::max(e.id, rel(Q, Mm * ddq + hm - Qd));
         Api::forward_dynamics(p, q.data(), dq.data(), u.data(), a.data());
-        e.fd = std::max(e.fd, rel(Mm * a + hm, u));
+        e.fd = std::max(e.fd, rel(Mm * a + hm, u + Qd));
     }
     std::printf("%s, generated vs MuJoCo: M %.2e, C dq + G %.2e, inverse dynamics %.2e, forward dynamics %.2e; "
                 "vs the model file: M %.2e, h %.2e\n",
@@ -101,4 +104,17 @@ TEST_CASE("the WAM generated from its URDF equals MuJoCo at 50 seeded states") {
 
 TEST_CASE("the small robot (prismatic, continuous, fixed, massless link, tilted world) equals MuJoCo") {
     check(compare<urdf_features_api>(test_support::source_path("tests/data/urdf/features.urdf"), 50, 33));
+}
+
+TEST_CASE("the small robot's dynamics damping 0.5 and friction 0.1 act as viscous and smoothed Coulomb friction") {
+    urdf_features::Params<double> p;
+    const double q[3] = {0.3, 0.1, -0.4};
+    for (double v : {-2.0, -0.003, 0.0, 0.02, 1.5}) {
+        double dq[3] = {v, 0.7, -0.2}, Qd[3];
+        urdf_features::dissipative_forces(p, q, dq, Qd);
+        // The joint /zeta of features.urdf, by hand; the other joints have no <dynamics>.
+        CHECK(Qd[0] == doctest::Approx(-0.5 * v - 0.1 * v / std::sqrt(v * v + 0.01 * 0.01)).epsilon(1e-14));
+        CHECK(Qd[1] == 0.0);
+        CHECK(Qd[2] == 0.0);
+    }
 }

@@ -134,10 +134,12 @@ Mechanics derive_mechanics_of_world_form(const Model& model, double max_seconds)
     m.Qu = matrix(n, 1);
     m.Qd = matrix(n, 1);
     const std::vector<ex> Qu = input_forces(model), Qd = dissipative_forces(model);
+    // Expanded: a sum inside a product (kt*(V - ke*dq)) may carry either sign from process to
+    // process in GiNaC, and the reports print these as derived.
     for (unsigned i = 0; i < n; ++i) {
-        m.Qu(i, 0) = Qu[i];
-        m.Qd(i, 0) = Qd[i];
-        m.Q(i, 0) = Qu[i] + Qd[i];
+        m.Qu(i, 0) = GiNaC::expand(Qu[i]);
+        m.Qd(i, 0) = GiNaC::expand(Qd[i]);
+        m.Q(i, 0) = GiNaC::expand(Qu[i] + Qd[i]);
     }
 
     // M: the coefficients of q̈ in the Euler–Lagrange equations; h: what remains at q̈ = 0.

@@ -249,6 +249,9 @@ private:
         }
         if (exponent.is_equal(GiNaC::numeric(1, 2)))
             return {(style_.syntax == Syntax::latex ? "\\sqrt{" + print(base).text + "}" : "sqrt(" + print(base).text + ")"), 3};
+        // x^(-1/2) as 1/sqrt(x), as function_code's note_uses expects (smoothed Coulomb friction
+        // has it): no pow() call, and the same sqrt the rest of the function uses.
+        if (code() && exponent.is_equal(GiNaC::numeric(-1, 2))) return {literal(1) + "/" + print_power(base, GiNaC::numeric(1, 2)).text, 1};
         bool integer = GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_integer();
         if (integer && GiNaC::ex_to<numeric>(exponent).is_negative()) {
             Printed inv = print_power(base, -exponent);
