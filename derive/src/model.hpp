@@ -46,7 +46,7 @@ struct Input {
     std::string name, unit, description;
     std::size_t coordinate = 0;                  // the coordinate of a unit force (when !mapped)
     GiNaC::realsymbol symbol;
-    std::optional<Dimension> dimension;  // energy per unit of its coordinate; none when that has no unit
+    std::optional<Dimension> dimension;  // energy per unit of its coordinate (a mapped input: its own unit); none when unknown
     bool mapped = false;                         // given by `generalized_force`
     std::vector<GiNaC::ex> generalized_force;    // f_k [nq], filled for both forms
     std::vector<SourcePos> generalized_force_pos;  // of each entry (mapped inputs)

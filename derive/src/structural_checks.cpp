@@ -53,7 +53,6 @@ CheckResult symbolic(const std::string& name, const TrigCanonical& trig, const m
 
 }  // namespace
 
-bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::string& where, unsigned* pivot) {
 CheckResult dissipation_check(const Model& model) {
     DissipationPower power = dissipation_power(model, dissipation_samples);
     std::ostringstream d;
@@ -62,7 +61,7 @@ CheckResult dissipation_check(const Model& model) {
     return {"dissipation removes energy: Qd . dq <= 0", power.passed, d.str()};
 }
 
-bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::string& where) {
+bool mass_matrix_positive_definite(const Model& model, const matrix& M, std::string& where, unsigned* pivot) {
     const unsigned n = M.rows();
     Sampler rng{20261214};
     GiNaC::exmap values = model.parameter_values();
