@@ -31,6 +31,7 @@ add_library(derive_lib STATIC
   src/emit_cpp.cpp
   src/emit_c.cpp
   src/numeric_checks.cpp
+  src/singularities.cpp
   src/time_budget.cpp
   src/urdf_import.cpp
   src/import_command.cpp

@@ -56,6 +56,8 @@ endif()
 # Issue 11: new models against hand derivations (through their generated headers too), and a
 # compile corpus of every function and operator the parser accepts, under strict warnings.
 derive_add_test(test_new_models)
+# Issue 11 item 7: coordinate singularities of M (spherical pendulum, polar coordinates).
+derive_add_test(test_singularities)
 target_include_directories(test_new_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 foreach(model spring_pendulum slider_crank polar_point_mass spherical_pendulum bead_on_curve corpus_functions corpus_operators)
   derive_generate(TARGET test_new_models MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/${model}.toml)

@@ -16,12 +16,17 @@
 #include "numeric_checks.hpp"
 #include "paper.hpp"
 #include "paper_diff.hpp"
+#include "singularities.hpp"
 #include "report.hpp"
 #include "structural_checks.hpp"
 #include "time_budget.hpp"
 
 namespace derive {
 namespace {
+
+void print_warnings(const std::vector<std::string>& warnings) {
+    for (const auto& w : warnings) std::cerr << w << "\n";
+}
 
 /// Prints the time of each stage to stderr with --verbose.
 class StageTimer {
@@ -93,6 +98,7 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     note_symbolic_stage({model.file, 0, 0}, "the structural checks");
     std::vector<CheckResult> checks = structural_checks(model, mech);
     timer.stage("structural checks");
+    print_warnings(singularity_warnings(model, symbolic_mass_matrix(model, mech.M)));
     std::string html = options.html.empty() ? std::string() : check_report_html(model, paper, diff, checks);
     watchdog.disarm();
     bool structure_ok = true;
@@ -139,7 +145,7 @@ GenerateOptions generate_options(const Model& model, const GenerateCommandOption
 
 /// The Lagrangian header, after refusing a singular or indefinite M.
 GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, std::size_t max_terms,
-                                  double max_seconds, StageTimer& timer) {
+                                  double max_seconds, StageTimer& timer, bool warn_singularities = false) {
     Mechanics mech = derive_mechanics(model, max_terms, max_seconds);
     timer.stage("derive");
     for (std::size_t i = 0; i < model.nq(); ++i)
@@ -153,6 +159,7 @@ GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, 
         throw InputError(model.coordinates[pivot].pos, "the mass matrix is singular or indefinite in the direction of coordinate '" +
                                                            model.coordinates[pivot].name + "': " + where);
     timer.stage("check M");
+    if (warn_singularities) print_warnings(singularity_warnings(model, symbolic_mass_matrix(model, mech.M)));
     note_symbolic_stage({model.file, 0, 0}, "the generated code (common subexpressions, printing)");
     GeneratedHeader h = generate_header(model, mech, g);
     timer.stage("emit (lagrange)");
@@ -185,6 +192,7 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
         timer.stage("numeric checks");
         for (const auto& c : checks)
             if (!c.passed) throw std::logic_error("the recursive formulation fails its own check '" + c.name + "': " + c.detail);
+        print_warnings(singularity_warnings(model, recursive_mass_matrix(model)));
         header = generate_recursive_header(model, g);
         timer.stage("emit (recursive)");
         formulation = "recursive";
@@ -211,7 +219,7 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
         // The symbolic path ends within --max-seconds and --max-memory even inside one long
         // GiNaC call; the recursive one is linear in the tree's size.
         Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
-        header = lagrangian_header(model, g, common.max_terms, common.max_seconds, timer);
+        header = lagrangian_header(model, g, common.max_terms, common.max_seconds, timer, true);
         formulation = "lagrange";
     }
     std::error_code ec;
