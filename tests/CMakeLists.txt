@@ -59,8 +59,13 @@ derive_add_test(test_new_models)
 # Issue 11 item 7: coordinate singularities of M (spherical pendulum, polar coordinates).
 derive_add_test(test_singularities)
 target_include_directories(test_new_models PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(model spring_pendulum slider_crank polar_point_mass spherical_pendulum bead_on_curve corpus_functions corpus_operators)
+foreach(model spring_pendulum slider_crank polar_point_mass spherical_pendulum bead_on_curve)
   derive_generate(TARGET test_new_models MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/${model}.toml)
+endforeach()
+# The compile corpora are large on purpose: corpus_operators takes 2-3 s in Release and about
+# 10 s with the sanitizers' derive (measured), the default --max-seconds; they get 300 s.
+foreach(model corpus_functions corpus_operators)
+  derive_generate(TARGET test_new_models MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/${model}.toml OPTIONS --max-seconds 300)
 endforeach()
 set(new_models_flags -std=c++17 -fsyntax-only -Wall -Wextra -Wshadow -Wconversion -Wsign-conversion -Werror
     -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_CURRENT_BINARY_DIR}/derive_generated/test_new_models)
