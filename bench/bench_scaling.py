@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The scaling benchmark of the recursive formulation (issue 9): n-link chains in tree form,
+"""The scaling benchmark of the recursive formulation: n-link chains in tree form,
 planar (parallel hinges) and spatial (axes z, y, z, ..., full inertia tensors), at
 n = 2, 3, 4, 6, 8, 12, 20, 30. For each: `derive generate` as a whole process (wall time, peak
 memory), g++ -O2 on the header, and forward_dynamics and rhs_jacobian against MuJoCo's

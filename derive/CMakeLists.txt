@@ -1,49 +1,51 @@
-# derive: the library (one layer a file, see src/) and the thin command-line program.
-add_library(derive_lib STATIC
-  src/diagnostics.cpp
-  src/expression_parser.cpp
-  src/real_constants.cpp
-  src/toml_access.cpp
-  src/units.cpp
-  src/dimensions.cpp
-  src/model.cpp
-  src/identifiers.cpp
-  src/generalized_forces.cpp
-  src/model_file.cpp
-  src/trig_canonical.cpp
-  src/mechanics.cpp
-  src/structural_checks.cpp
-  src/printer.cpp
-  src/expression_diff.cpp
-  src/paper.cpp
-  src/paper_diff.cpp
-  src/model_diff.cpp
-  src/report.cpp
-  src/cse.cpp
-  src/op_count.cpp
-  src/linear_solve.cpp
-  src/codegen.cpp
-  src/atomic_write.cpp
-  src/program.cpp
-  src/tree.cpp
-  src/recursive_dynamics.cpp
-  src/function_code.cpp
-  src/emit_cpp.cpp
-  src/emit_c.cpp
-  src/numeric_checks.cpp
-  src/singularities.cpp
-  src/time_budget.cpp
-  src/urdf_import.cpp
-  src/import_command.cpp
-  src/commands.cpp
-)
+# derive: the library, one static library a layer (derive/src/<layer>/, see docs/design.md),
+# and the thin command-line program (derive/cli/). Each layer links only the layers below it,
+# so a call up a layer does not link; tests/layering checks the includes themselves.
 find_package(Threads REQUIRED)
-target_include_directories(derive_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# The one file writer, header-only in the runtime (derive_runtime/atomic_file.hpp); nothing linked.
-target_include_directories(derive_lib PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
-target_link_libraries(derive_lib PUBLIC PkgConfig::GINAC PkgConfig::CLN PkgConfig::URDFDOM PkgConfig::UDUNITS Threads::Threads Eigen3::Eigen tomlplusplus::tomlplusplus
-                      PRIVATE derive_warnings)
-target_compile_definitions(derive_lib PUBLIC DERIVE_VERSION="${PROJECT_VERSION}")
 
-add_executable(derive main.cpp)
+# derive_layer(NAME SOURCES... DEPENDS layers...): the static library derive_<NAME>.
+function(derive_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND src/${name}/)
+  add_library(derive_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(derive_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  list(TRANSFORM ARG_DEPENDS PREPEND derive_)
+  target_link_libraries(derive_${name} PUBLIC ${ARG_DEPENDS} PRIVATE derive_warnings)
+endfunction()
+
+derive_layer(base SOURCES diagnostics.cpp identifiers.cpp input_file.cpp json.cpp output_files.cpp time_budget.cpp)
+target_compile_definitions(derive_base PUBLIC DERIVE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(derive_base PUBLIC Threads::Threads)
+# The one file writer, header-only in the runtime (derive_runtime/atomic_file.hpp); nothing linked.
+target_include_directories(derive_base PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
+
+derive_layer(symbolic DEPENDS base
+  SOURCES cse.cpp expression_parser.cpp expression_text.cpp printer.cpp real_constants.cpp trig_canonical.cpp)
+target_link_libraries(derive_symbolic PUBLIC PkgConfig::GINAC PkgConfig::CLN)
+
+derive_layer(model DEPENDS symbolic SOURCES dimensions.cpp generalized_forces.cpp model.cpp units.cpp)
+target_link_libraries(derive_model PUBLIC PkgConfig::UDUNITS)
+
+derive_layer(io DEPENDS model SOURCES load_model.cpp model_file.cpp paper.cpp toml_access.cpp urdf_import.cpp)
+target_link_libraries(derive_io PUBLIC tomlplusplus::tomlplusplus PkgConfig::URDFDOM PRIVATE Eigen3::Eigen)
+
+derive_layer(mechanics DEPENDS model SOURCES kinematics.cpp mechanics.cpp tree.cpp)
+
+derive_layer(recursive DEPENDS mechanics SOURCES program.cpp recursive_dynamics.cpp)
+
+derive_layer(checks DEPENDS recursive io
+  SOURCES expression_diff.cpp model_diff.cpp numeric_checks.cpp paper_diff.cpp singularities.cpp structural_checks.cpp)
+target_link_libraries(derive_checks PUBLIC Eigen3::Eigen)
+
+derive_layer(report DEPENDS checks SOURCES report.cpp)
+
+derive_layer(codegen DEPENDS checks
+  SOURCES codegen.cpp emit_c.cpp emit_cpp.cpp function_code.cpp linear_solve.cpp op_count.cpp)
+
+# All of derive's library, for the command line, the tests and the fuzzer.
+add_library(derive_lib INTERFACE)
+target_link_libraries(derive_lib INTERFACE derive_report derive_codegen)
+
+add_executable(derive cli/main.cpp cli/commands.cpp cli/import_command.cpp)
+target_include_directories(derive PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(derive PRIVATE derive_lib CLI11::CLI11 derive_warnings)

@@ -3,12 +3,12 @@
 #include <cstdint>
 #include <string>
 
-#include "codegen.hpp"
-#include "mechanics.hpp"
-#include "model_file.hpp"
-#include "numeric_checks.hpp"
-#include "report.hpp"
-#include "structural_checks.hpp"
+#include "codegen/codegen.hpp"
+#include "mechanics/mechanics.hpp"
+#include "io/model_file.hpp"
+#include "checks/numeric_checks.hpp"
+#include "report/report.hpp"
+#include "checks/structural_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::string text(reinterpret_cast<const char*>(data), size);

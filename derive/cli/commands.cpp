@@ -1,0 +1,274 @@
+// Wiring of the layers for each subcommand: load → derive → check or report → output.
+#include "cli/commands.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <iostream>
+
+#include "base/output_files.hpp"
+#include "codegen/codegen.hpp"
+#include "mechanics/mechanics.hpp"
+#include "checks/model_diff.hpp"
+#include "base/identifiers.hpp"
+#include "io/load_model.hpp"
+#include "checks/numeric_checks.hpp"
+#include "io/paper.hpp"
+#include "checks/paper_diff.hpp"
+#include "checks/singularities.hpp"
+#include "report/report.hpp"
+#include "checks/structural_checks.hpp"
+#include "base/time_budget.hpp"
+
+namespace derive {
+namespace {
+
+/// Warnings are data everywhere below the command line; here they are printed, once each.
+void print_warnings(const std::vector<Diagnostic>& warnings) {
+    for (const auto& w : warnings) std::cerr << w.str() << "\n";
+}
+
+/// The model at `path` (TOML or URDF), its reading's warnings printed.
+Model load_reporting(const std::string& path) {
+    LoadedModel loaded = load_model(path);
+    print_warnings(loaded.diagnostics);
+    return std::move(loaded.model);
+}
+
+/// Prints the time of each stage to stderr with --verbose.
+class StageTimer {
+public:
+    explicit StageTimer(bool on) : on_(on), last_(std::chrono::steady_clock::now()), start_(last_) {}
+    void stage(const char* name) {
+        if (!on_) return;
+        auto now = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "derive: %-22s %8.2f ms\n", name, std::chrono::duration<double, std::milli>(now - last_).count());
+        last_ = now;
+    }
+    ~StageTimer() {
+        if (on_)
+            std::fprintf(stderr, "derive: %-22s %8.2f ms\n", "total",
+                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
+    }
+
+private:
+    bool on_;
+    std::chrono::steady_clock::time_point last_, start_;
+};
+
+
+void emit(const std::string& text, const std::string& output) {
+    if (output.empty() || output == "-") {
+        std::cout << text;
+        std::cout.flush();
+    } else {
+        write_files_atomically({{output, text}});
+    }
+}
+
+}  // namespace
+
+int run_equations(const CommonOptions& common, const EquationsOptions& options) {
+    Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
+    StageTimer timer(common.verbose);
+    Model model = load_reporting(options.model);
+    timer.stage("load model");
+    Mechanics mech = derive_mechanics(model, common.max_terms, common.max_seconds);
+    timer.stage("derive");
+    std::unique_ptr<Paper> paper;
+    if (!options.paper.empty()) {
+        paper = std::make_unique<Paper>(load_paper_file(options.paper, model, named_quantities(model, mech)));
+        timer.stage("load paper");
+    }
+    ReportFormat format = options.format == "latex"      ? ReportFormat::latex
+                          : options.format == "markdown" ? ReportFormat::markdown
+                          : options.format == "html"     ? ReportFormat::html
+                                                         : ReportFormat::text;
+    std::string report = equations_report(model, mech, paper.get(), format);
+    watchdog.disarm();
+    emit(report, options.output);
+    timer.stage("report");
+    return exit_ok;
+}
+
+int run_check(const CommonOptions& common, const CheckOptions& options) {
+    Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
+    StageTimer timer(common.verbose);
+    Model model = load_reporting(options.model);
+    timer.stage("load model");
+    Mechanics mech = derive_mechanics(model, common.max_terms, common.max_seconds);
+    timer.stage("derive");
+    Paper paper = load_paper_file(options.paper, model, named_quantities(model, mech));
+    timer.stage("load paper");
+    PaperDiff diff = diff_against_paper(model, mech, paper);
+    timer.stage("diff");
+    note_symbolic_stage({model.file, 0, 0}, "the structural checks");
+    std::vector<CheckResult> checks = structural_checks(model, mech);
+    timer.stage("structural checks");
+    print_warnings(singularity_warnings(model, symbolic_mass_matrix(model, mech.M)));
+    std::string html = options.html.empty() ? std::string() : check_report_html(model, paper, diff, checks);
+    watchdog.disarm();
+    bool structure_ok = true;
+    for (const auto& c : checks) structure_ok = structure_ok && c.passed;
+    if (options.json) {
+        std::cout << to_json(diff, &checks);
+    } else {
+        std::cout << to_text(diff) << "\nstructural checks of the derivation:\n";
+        for (const auto& c : checks)
+            std::cout << "  " << (c.passed ? "ok    " : "FAILED") << " " << c.name << (c.detail.empty() ? "" : ": " + c.detail) << "\n";
+    }
+    timer.stage("print");
+    if (!options.html.empty()) {
+        write_files_atomically({{options.html, html}});
+        timer.stage("html");
+    }
+    return diff.any_differs() || !structure_ok ? exit_differs : exit_ok;
+}
+
+}  // namespace derive
+
+namespace derive {
+
+namespace {
+
+GenerateOptions generate_options(const Model& model, const GenerateCommandOptions& options) {
+    GenerateOptions g;
+    g.cse = !options.no_cse;
+    g.solve = options.solve == "closed" ? SolveMethod::closed_form
+              : options.solve == "ldlt" ? SolveMethod::ldlt
+                                        : default_solve_method(model.nq());
+    if (options.solve == "closed" && model.nq() > 3)
+        throw OptionError("--solve", "the closed-form solve (adjugate) is emitted for nq <= 3 only; this model has nq = " +
+                                                std::to_string(model.nq()) + ": use --solve ldlt or auto");
+    g.source_name = std::filesystem::path(options.model).filename().string();
+    g.name_space = options.name_space;
+    g.language = options.c ? Language::c : Language::cpp;
+    if (!g.name_space.empty() && !is_identifier(g.name_space))
+        throw OptionError("--namespace", "'" + g.name_space + "' is not a C++ identifier");
+    if (std::string why = g.name_space.empty() ? "" : reserved_because(g.name_space); !why.empty())
+        throw OptionError("--namespace", "'" + g.name_space + "' is reserved: " + why);
+    return g;
+}
+
+/// The Lagrangian header, after refusing a singular or indefinite M.
+GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, std::size_t max_terms,
+                                  double max_seconds, StageTimer& timer, bool warn_singularities = false) {
+    Mechanics mech = derive_mechanics(model, max_terms, max_seconds);
+    timer.stage("derive");
+    for (std::size_t i = 0; i < model.nq(); ++i)
+        if (mech.M(static_cast<unsigned>(i), static_cast<unsigned>(i)).is_zero())
+            throw InputError(model.coordinates[i].pos, "coordinate '" + model.coordinates[i].name +
+                                                           "' has no inertia (M[" + std::to_string(i) + "," + std::to_string(i) +
+                                                           "] = 0): the mass matrix is singular");
+    std::string where;
+    unsigned pivot = 0;
+    if (!mass_matrix_positive_definite(model, mech.M, where, &pivot))
+        throw InputError(model.coordinates[pivot].pos, "the mass matrix is singular or indefinite in the direction of coordinate '" +
+                                                           model.coordinates[pivot].name + "': " + where);
+    timer.stage("check M");
+    if (warn_singularities) print_warnings(singularity_warnings(model, symbolic_mass_matrix(model, mech.M)));
+    note_symbolic_stage({model.file, 0, 0}, "the generated code (common subexpressions, printing)");
+    GeneratedHeader h = generate_header(model, mech, g);
+    timer.stage("emit (lagrange)");
+    return h;
+}
+
+long forward_dynamics_ops(const GeneratedHeader& h) {
+    for (const auto& s : h.stats)
+        if (s.function == "forward_dynamics") return s.after.total();
+    return 0;
+}
+
+}  // namespace
+
+int run_generate(const CommonOptions& common, const GenerateCommandOptions& options) {
+    StageTimer timer(common.verbose);
+    Model model = load_reporting(options.model);
+    timer.stage("load model");
+    GenerateOptions g = generate_options(model, options);
+    if (options.formulation == "recursive" && !model.tree_form)
+        throw InputError({options.model, 0, 0}, "--formulation recursive needs tree-form bodies (parent, joint, origin, com); "
+                                                "this model gives world-frame positions");
+    // World-form models have no tree to recurse over; a tree is derived both ways when the
+    // symbolic form stays small ("auto"), and the fewer operations in forward_dynamics win.
+    GeneratedHeader header;
+    std::string formulation = options.formulation;
+    std::vector<CheckResult> checks;
+    if (formulation != "lagrange" && model.tree_form) {
+        checks = numeric_structural_checks(model, 16, model.nq() <= recursive_unrolled_limit);
+        timer.stage("numeric checks");
+        for (const auto& c : checks)
+            if (!c.passed) throw std::logic_error("the recursive formulation fails its own check '" + c.name + "': " + c.detail);
+        print_warnings(singularity_warnings(model, recursive_mass_matrix(model)));
+        header = generate_recursive_header(model, g);
+        timer.stage("emit (recursive)");
+        formulation = "recursive";
+        // Measured on chains: from nq = 3 on the recursive form has fewer operations (and the
+        // symbolic one takes seconds at nq = 4), so only the smallest trees are derived both ways.
+        bool tilted = false;  // origin angles multiply every symbolic entry: the recursive form wins
+        for (const Body& b : model.bodies)
+            for (const auto& a : b.origin_rpy) tilted = tilted || !a.is_zero();
+        if (options.formulation == "auto" && model.nq() <= 3 && !tilted) {
+            // In a child process with a time limit: GiNaC cannot be interrupted, and a tree
+            // with symbolic origin angles can be small in joints yet huge symbolically.
+            StageTimer quiet(false);
+            std::optional<std::string> text = run_in_child(std::min(common.max_seconds, 3.0), [&] {
+                GeneratedHeader h = lagrangian_header(model, g, common.max_terms, common.max_seconds, quiet);
+                return std::to_string(forward_dynamics_ops(h)) + "\n" + h.text;
+            });
+            timer.stage(text ? "lagrange (compared)" : "lagrange (too large, skipped)");
+            if (text && std::stol(text->substr(0, text->find('\n'))) < forward_dynamics_ops(header)) {
+                header = lagrangian_header(model, g, common.max_terms, common.max_seconds, quiet);
+                formulation = "lagrange";
+            }
+        }
+    } else {
+        // The symbolic path ends within --max-seconds and --max-memory even inside one long
+        // GiNaC call; the recursive one is linear in the tree's size.
+        Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
+        header = lagrangian_header(model, g, common.max_terms, common.max_seconds, timer, true);
+        formulation = "lagrange";
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(options.output_dir, ec);
+    if (ec) throw OutputError(options.output_dir + ": cannot create folder: " + ec.message());
+    std::vector<OutputFile> files{{(std::filesystem::path(options.output_dir) / header.file_name).string(), header.text}};
+    if (!header.source_file_name.empty())
+        files.push_back({(std::filesystem::path(options.output_dir) / header.source_file_name).string(), header.source_text});
+    write_files_atomically(files);
+    timer.stage("write");
+    if (options.stats) {
+        std::printf("formulation: %s\n", formulation.c_str());
+        std::printf("%-18s %-62s %s\n", "function", "before optimization", "after");
+        for (const auto& s : header.stats)
+            std::printf("%-18s %-62s %s\n", s.function.c_str(), s.before.str().c_str(), s.after.str().c_str());
+        if (!checks.empty()) {
+            std::printf("structural checks of the recursive formulation:\n");
+            for (const auto& c : checks) std::printf("  %s %s: %s\n", c.passed ? "ok    " : "FAILED", c.name.c_str(), c.detail.c_str());
+        }
+    }
+    return exit_ok;
+}
+
+}  // namespace derive
+
+namespace derive {
+
+int run_diff(const CommonOptions& common, const DiffOptions& options) {
+    Watchdog watchdog(common.max_seconds, common.max_memory, options.model_a + ", " + options.model_b);
+    StageTimer timer(common.verbose);
+    Model a = load_reporting(options.model_a);
+    Model b = load_reporting(options.model_b);
+    timer.stage("load models");
+    Mechanics ma = derive_mechanics(a, common.max_terms, common.max_seconds), mb = derive_mechanics(b, common.max_terms, common.max_seconds);
+    timer.stage("derive");
+    ModelDiff diff = diff_models(a, ma, b, mb);
+    timer.stage("diff");
+    watchdog.disarm();
+    std::cout << (options.json ? to_json(diff) : to_text(diff));
+    return diff.any_differs() ? exit_differs : exit_ok;
+}
+
+}  // namespace derive

@@ -1,0 +1,197 @@
+// Building and inspecting language-neutral functions; the comment block every generated file opens with.
+#include "codegen/function_code.hpp"
+#include "base/version.hpp"
+
+#include <stdexcept>
+
+
+namespace derive {
+
+using GiNaC::ex;
+
+CodeStatement CodeStatement::local(const GiNaC::symbol& s, const std::string& name, const ex& value) {
+    CodeStatement st{Kind::local, s, name, {}, 0, {}, value};
+    return st;
+}
+
+CodeStatement CodeStatement::store(const std::string& array, unsigned index, const ex& value) {
+    CodeStatement st{Kind::store, {}, {}, array, index, {}, value};
+    return st;
+}
+
+CodeStatement CodeStatement::fill(const std::string& array, const std::vector<std::string>& extent, const ex& value) {
+    CodeStatement st{Kind::fill, {}, {}, array, 0, extent, value};
+    return st;
+}
+
+CodeStatement CodeStatement::give(const ex& value) {
+    CodeStatement st{Kind::give, {}, {}, {}, 0, {}, value};
+    return st;
+}
+
+namespace {
+
+void note_uses(const ex& e, const InputSlots& inputs, std::set<std::string>& arguments, std::set<std::string>& functions) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+        auto it = inputs.find(e);
+        if (it != inputs.end()) arguments.insert(it->second.argument);
+        return;
+    }
+    if (GiNaC::is_a<GiNaC::function>(e)) functions.insert(GiNaC::ex_to<GiNaC::function>(e).get_name());
+    if (GiNaC::is_a<GiNaC::power>(e) && !(GiNaC::is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer())) {
+        // The printers write x^(±1/2) with sqrt (a negative exponent as a division), others with pow.
+        bool half = e.op(1).is_equal(GiNaC::numeric(1, 2)) || e.op(1).is_equal(GiNaC::numeric(-1, 2));
+        functions.insert(half ? "sqrt" : "pow");
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) note_uses(e.op(i), inputs, arguments, functions);
+}
+
+}  // namespace
+
+std::set<std::string> FunctionCode::arguments_used() const {
+    std::set<std::string> used, functions;
+    if (!loops.empty()) {
+        for (const auto& a : arguments) used.insert(a.name);
+        return used;
+    }
+    for (const auto& st : statements) {
+        if (st.kind == CodeStatement::Kind::store || st.kind == CodeStatement::Kind::fill) used.insert(st.array);
+        note_uses(st.value, inputs, used, functions);
+    }
+    return used;
+}
+
+std::vector<std::string> FunctionCode::functions_called() const {
+    std::set<std::string> read, functions;
+    for (const auto& st : statements) note_uses(st.value, inputs, read, functions);
+    std::vector<std::string> out;
+    for (const char* f : {"sin", "cos", "tan", "sqrt", "pow", "exp", "log", "abs"})
+        if (functions.count(f)) out.push_back(f);
+    return out;
+}
+
+void append_program(FunctionCode& function, const Program& program) {
+    for (std::size_t k = 0; k < program.statements().size(); ++k) {
+        const auto& st = program.statements()[k];
+        function.statements.push_back(CodeStatement::local(st.name, "t" + std::to_string(k), st.value));
+    }
+    for (const auto& o : program.outputs()) {
+        if (o.array == "energy") {
+            GiNaC::symbol energy("energy");
+            function.statements.push_back(CodeStatement::local(energy, o.value));
+            function.statements.push_back(CodeStatement::give(energy));
+        } else {
+            function.statements.push_back(CodeStatement::store(o.array, o.index, o.value));
+        }
+    }
+}
+
+std::string expand_loops(const std::string& line, const std::string& conversion, const std::string& scalar,
+                         const std::string& detail, const std::string& api) {
+    static const std::pair<const char*, int> tokens[] = {{"$T(", 0}, {"$T", 1}, {"$detail::", 2}, {"$api::", 3}};
+    const std::string* by_token[] = {&conversion, &scalar, &detail, &api};
+    std::string out;
+    for (std::size_t at = 0; at < line.size();) {
+        if (line[at] != '$') {
+            out += line[at++];
+            continue;
+        }
+        bool matched = false;
+        for (const auto& [token, which] : tokens) {
+            std::string t = token;
+            if (line.compare(at, t.size(), t) == 0) {
+                out += *by_token[which];
+                at += t.size();
+                matched = true;
+                break;
+            }
+        }
+        if (!matched) throw std::logic_error("expand_loops: unknown token in '" + line + "'");
+    }
+    return out;
+}
+
+std::vector<std::string> body_lines(const FunctionCode& function, const Dialect& dialect) {
+    std::unordered_map<ex, std::string, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> locals;
+    PrintStyle style;
+    style.syntax = dialect.syntax;
+    style.symbol_name = [&](const GiNaC::symbol& s) -> std::string {
+        if (auto it = function.inputs.find(s); it != function.inputs.end()) {
+            const InputSlot& slot = it->second;
+            return slot.member.empty() ? slot.argument + "[" + std::to_string(slot.index) + "]" : slot.argument + dialect.member_access + slot.member;
+        }
+        if (auto it = locals.find(s); it != locals.end()) return it->second;
+        throw std::logic_error("emitting " + function.name + ": symbol " + s.get_name() + " is neither an input nor a temporary");
+    };
+    std::vector<std::string> lines;
+    for (const auto& st : function.statements) {
+        std::string value = print_expression(st.value, style);
+        switch (st.kind) {
+            case CodeStatement::Kind::local:
+                lines.push_back(dialect.local_declaration + st.name + " = " + value + ";");
+                locals.emplace(st.symbol, st.name);
+                break;
+            case CodeStatement::Kind::store:
+                lines.push_back(st.array + "[" + std::to_string(st.index) + "] = " + value + ";");
+                break;
+            case CodeStatement::Kind::fill: {
+                std::string count;
+                for (const auto& e : st.extent) count += (count.empty() ? "" : " * ") + e;
+                lines.push_back("for (int i = 0; i < " + count + "; ++i) " + st.array + "[i] = " + value + ";");
+                break;
+            }
+            case CodeStatement::Kind::give: lines.push_back("return " + value + ";"); break;
+        }
+    }
+    return lines;
+}
+
+namespace {
+
+// Text from the model file as comment lines: a newline cannot end the comment, and a
+// trailing backslash cannot continue it onto the next line.
+std::string comment_lines(const std::string& text) {
+    std::string out, line;
+    auto flush = [&]() {
+        while (!line.empty() && (line.back() == '\\' || line.back() == ' ' || line.back() == '\r')) line.pop_back();
+        out += "// " + line + "\n";
+        line.clear();
+    };
+    for (char c : text) {
+        if (c == '\n') flush();
+        else line += c;
+    }
+    flush();
+    return out;
+}
+
+}  // namespace
+
+std::string model_comment(const ModelCode& code, const std::string& params_type, bool mention_eigen) {
+    const Model& model = *code.model;
+    std::string out = "// Generated by derive " DERIVE_VERSION " from " + code.source_name + ". DO NOT EDIT.\n";
+    out += "// SPDX-License-Identifier: MIT. This generated code may be used, changed and sold in any product, "
+           "closed ones included (derive's GPL does not extend to it).\n";
+    out += "// Model " + model.name + ", content hash " + content_hash(model.canonical_text()) + ".\n";
+    if (!model.description.empty()) out += comment_lines(model.description);
+    if (!code.formulation_note.empty()) out += "// " + code.formulation_note + "\n";
+    out += mention_eigen ? "//\n// Array layouts; every matrix is column-major (entry (i, j) at [i + j*rows]), so\n"
+                           "// Eigen::Map<Eigen::Matrix<T, rows, cols>> reads it as is.\n"
+                         : "//\n// Array layouts; every matrix is column-major (entry (i, j) at [i + j*rows]).\n";
+    out += "//   q, dq, ddq [nq]:";
+    const std::size_t n = model.nq();
+    for (std::size_t i = 0; i < n; ++i) out += " " + std::to_string(i) + " " + model.coordinates[i].name + (i + 1 < n ? "," : "");
+    out += "\n//   u [nu]:";
+    if (model.inputs.empty()) out += " (none)";
+    for (std::size_t k = 0; k < model.inputs.size(); ++k)
+        out += " " + std::to_string(k) + " " + model.inputs[k].name +
+               (model.inputs[k].mapped ? std::string(" (through its generalized_force map)")
+                                       : " (on " + model.coordinates[model.inputs[k].coordinate].name + ")") +
+               (k + 1 < model.inputs.size() ? "," : "");
+    out += "\n//   x [nx = 2 nq] = [q; dq], dx = [dq; ddq]\n//   parameters (members of " + params_type + "):";
+    for (const auto& p : model.parameters) out += " " + p.name;
+    out += "\n//   Units: SI, as the model file gives them.\n";
+    return out;
+}
+
+}  // namespace derive

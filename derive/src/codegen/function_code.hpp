@@ -1,0 +1,117 @@
+// The language-neutral form of the generated code: functions as typed arguments, input slots and
+// a list of statements over GiNaC expressions; one small emitter per language prints it.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "model/model.hpp"
+#include "codegen/op_count.hpp"
+#include "symbolic/printer.hpp"
+#include "recursive/program.hpp"
+
+namespace derive {
+
+/// An argument of a generated function: the parameter struct, an input array or an output array
+/// (all of the scalar type; arrays by pointer, laid out as the header documents).
+struct Argument {
+    enum class Kind { parameters, input, output } kind;
+    std::string name;
+};
+
+/// Where a function reads one input symbol: element `index` of the array argument `argument`,
+/// or the member `member` of the parameter struct.
+struct InputSlot {
+    std::string argument;
+    unsigned index = 0;
+    std::string member;  // non-empty: a parameter
+};
+using InputSlots = std::unordered_map<GiNaC::ex, InputSlot, std::hash<GiNaC::ex>, GiNaC::ex_is_equal>;
+
+/// One statement of a straight-line body. Symbols in values are input slots or earlier locals.
+struct CodeStatement {
+    enum class Kind {
+        local,  // a constant temporary `name` holding value, referred to by `symbol`
+        store,  // array[index] = value
+        fill,   // array[0 .. product of the size constants in `extent`) = value
+        give,   // return value (the function returns a scalar)
+    } kind;
+    GiNaC::symbol symbol;
+    std::string name, array;
+    unsigned index = 0;
+    std::vector<std::string> extent;  // of nq, nu, nx
+    GiNaC::ex value;
+
+    static CodeStatement local(const GiNaC::symbol& s, const std::string& name, const GiNaC::ex& value);
+    static CodeStatement local(const GiNaC::symbol& s, const GiNaC::ex& value) { return local(s, s.get_name(), value); }
+    static CodeStatement store(const std::string& array, unsigned index, const GiNaC::ex& value);
+    static CodeStatement fill(const std::string& array, const std::vector<std::string>& extent, const GiNaC::ex& value);
+    static CodeStatement give(const GiNaC::ex& value);
+};
+
+/// One generated function. Its body is either `statements` (straight-line code) or `loops`:
+/// a few fixed lines of C-family code in the notation of expand_loops, for the parts that are
+/// loops over generated pieces (rhs, and the loop forms of large models).
+struct FunctionCode {
+    std::string name;
+    std::string doc;  // comment lines, each starting "/// " and ending "\n"
+    bool returns_scalar = false;
+    bool helper = false;  // not part of the API (C++: namespace detail; C: static)
+    std::vector<Argument> arguments;
+    InputSlots inputs;
+    std::vector<CodeStatement> statements;
+    std::vector<std::string> loops;
+
+    /// Argument names that the statements read or write (loop bodies use all of theirs).
+    std::set<std::string> arguments_used() const;
+    /// The math functions the statements call, in one fixed order (sin, cos, tan, sqrt, pow, exp, log, abs).
+    std::vector<std::string> functions_called() const;
+};
+
+/// A constant integer table of the helpers (tree order, parents, input coordinates).
+struct IntTable {
+    std::string name, extent;  // extent: a size expression over nq, nu
+    std::vector<int> values;
+    bool read = true;  // false: documentation only (C, whose compilers warn, leaves it out)
+};
+
+/// Everything a generated file holds, whatever the language.
+struct ModelCode {
+    const Model* model = nullptr;
+    std::string source_name, name;  // the model file's name; the namespace / prefix
+    std::string formulation_note;   // a comment line, or empty
+    std::string tables_doc;         // comment lines of the tables
+    std::vector<IntTable> tables;
+    std::vector<FunctionCode> functions;  // in definition order (helpers first)
+};
+
+/// The statements of a program: temporaries as locals t0, t1, ... in program order, outputs as
+/// stores into their arrays; an output array named "energy" becomes a local returned.
+void append_program(FunctionCode& function, const Program& program);
+
+/// Expands the notation of FunctionCode::loops for one language: `$T(` a conversion to the
+/// scalar type, `$T` the scalar type, `$detail::` a helper's qualification, `$api::` a public
+/// function's, each given by the emitter (C++: "T(", "T", "detail::", ""). Throws on any other `$`.
+std::string expand_loops(const std::string& line, const std::string& conversion, const std::string& scalar,
+                         const std::string& detail, const std::string& api);
+
+/// How a C-family language spells a straight-line body: the syntax of expressions, the
+/// declaration of a temporary ("const T "), the access to a parameter member ("." or "->").
+struct Dialect {
+    Syntax syntax;
+    std::string local_declaration, member_access;
+};
+
+/// The body of a function, one line a statement (no indentation). Throws std::logic_error
+/// for a symbol that is neither an input slot nor an earlier local.
+std::vector<std::string> body_lines(const FunctionCode& function, const Dialect& dialect);
+
+/// The comment block that opens every generated file: provenance, licence, model hash,
+/// description, formulation, array layouts. `params_type` names the parameter struct.
+std::string model_comment(const ModelCode& code, const std::string& params_type, bool mention_eigen);
+
+}  // namespace derive

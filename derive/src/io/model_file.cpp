@@ -1,0 +1,758 @@
+// TOML model file → Model: structure, names, expressions, then physical validity.
+#include "io/model_file.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "model/dimensions.hpp"
+#include "base/identifiers.hpp"
+#include "symbolic/expression_text.hpp"
+#include "model/generalized_forces.hpp"
+#include "io/toml_access.hpp"
+
+namespace derive {
+namespace {
+
+/// Builds the model in stages so each stage's errors have the context they need.
+class ModelReader {
+public:
+    ModelReader(const toml::table& root, std::string file, const std::string& source) : doc_(root, std::move(file), &source) {}
+
+    Model read() {
+        doc_.allow_only(doc_.root(), {"name", "description", "coordinates", "parameters", "inputs", "bodies",
+                                      "potential", "gravity", "dissipation"});
+        model_.file = doc_.file();
+        model_.name = doc_.required_string(doc_.root(), "name", "the model");
+        if (!is_identifier(model_.name))
+            throw InputError(doc_.pos_of(doc_.root(), "name"),
+                             "model name '" + model_.name + "' must be a C++ identifier (letters, digits, _)");
+        if (std::string why = reserved_because(model_.name); !why.empty())
+            throw InputError(doc_.pos_of(doc_.root(), "name"), "model name '" + model_.name + "' is reserved: " + why);
+        model_.description = doc_.optional_string(doc_.root(), "description");
+        declare_names();
+        table_ = model_.symbols();
+        refuse_outside_configuration();
+        read_bodies();
+        read_potentials();
+        read_generalized_forces();
+        check_dimensions();
+        validate_physics();
+        return std::move(model_);
+    }
+
+private:
+    void claim(const std::string& name, const SourcePos& pos, const std::string& what) {
+        if (!is_identifier(name))
+            throw InputError(pos, what + " name '" + name + "' must be an identifier (a letter, then letters, digits or _)");
+        if (std::string why = reserved_because(name); !why.empty())
+            throw InputError(pos, what + " name '" + name + "' is reserved: " + why);
+        auto [it, fresh] = claimed_.emplace(name, pos);
+        if (!fresh) throw InputError(pos, "duplicate name '" + name + "' (first declared at " + it->second.str() + ")");
+    }
+
+    // Symbols are created here, in an order fixed by the model's meaning (coordinates as
+    // declared, then parameters and inputs by name), never by the file's layout: GiNaC
+    // orders terms by creation order, so this makes every printed result reproducible.
+    void declare_names() {
+        const toml::array& coords = doc_.required_array(doc_.root(), "coordinates", "the model");
+        if (coords.empty()) throw InputError(doc_.pos_of(coords), "the model needs at least one coordinate");
+        for (const toml::node& node : coords) {
+            const toml::table& c = doc_.as_table(node, "each coordinate");
+            doc_.allow_only(c, {"name", "unit", "description", "damping", "coulomb", "coulomb_smoothing"});
+            coordinate_tables_.push_back(&c);
+            std::string name = doc_.required_string(c, "name", "a coordinate");
+            SourcePos pos = doc_.pos_of(c, "name");
+            claim(name, pos, "coordinate");
+            claim("d" + name, pos, "velocity of coordinate");
+            claim("dd" + name, pos, "acceleration of coordinate");
+            Coordinate coordinate;
+            coordinate.name = name;
+            coordinate.unit = doc_.optional_string(c, "unit");
+            coordinate.description = doc_.optional_string(c, "description");
+            coordinate.pos = pos;
+            model_.coordinates.push_back(coordinate);
+            if (c.contains("unit"))
+                model_.coordinates.back().dimension =
+                    parse_unit(model_.coordinates.back().unit, doc_.pos_of(c, "unit"), "coordinate '" + name + "' unit");
+        }
+
+        if (const toml::table* params = doc_.optional_table(doc_.root(), "parameters", "the model")) {
+            for (const auto& [key, node] : *params) {
+                std::string name(key.str());
+                SourcePos pos = doc_.pos_of(node);
+                claim(name, pos, "parameter");
+                const toml::table& t = doc_.as_table(node, "parameter '" + name + "'");
+                doc_.allow_only(t, {"value", "unit", "description"});
+                Parameter p;
+                p.name = name;
+                p.pos = doc_.pos_of(t, "value");
+                p.value = doc_.required_number(t, "value", "parameter '" + name + "'");
+                p.unit = doc_.required_string(t, "unit", "parameter '" + name + "'");
+                p.dimension = parse_unit(p.unit, doc_.pos_of(t, "unit"), "parameter '" + name + "' unit");
+                p.description = doc_.optional_string(t, "description");
+                model_.parameters.push_back(p);
+            }
+        }
+        std::sort(model_.parameters.begin(), model_.parameters.end(),
+                  [](const Parameter& a, const Parameter& b) { return a.name < b.name; });
+
+        std::vector<std::pair<Input, SourcePos>> inputs;
+        if (const toml::array* arr = doc_.optional_array(doc_.root(), "inputs", "the model")) {
+            for (const toml::node& node : *arr) {
+                const toml::table& t = doc_.as_table(node, "each input");
+                doc_.allow_only(t, {"name", "coordinate", "generalized_force", "unit", "description"});
+                Input u;
+                u.name = doc_.required_string(t, "name", "an input");
+                u.pos = doc_.pos_of(t, "name");
+                claim(u.name, u.pos, "input");
+                input_tables_.push_back(&t);
+                // Two forms: a unit force on one coordinate, or an input map (read with the
+                // other expressions, once every name is declared).
+                if (t.contains("coordinate") == t.contains("generalized_force"))
+                    throw InputError(u.pos, "input '" + u.name + "' needs exactly one of 'coordinate' (a unit force on it) and "
+                                            "'generalized_force' (its generalized force on every coordinate)");
+                if (t.contains("generalized_force")) {
+                    u.mapped = true;
+                    u.unit = doc_.optional_string(t, "unit");
+                    if (t.contains("unit")) u.dimension = parse_unit(u.unit, doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
+                    u.description = doc_.optional_string(t, "description");
+                    model_.inputs.push_back(u);
+                    continue;
+                }
+                std::string on = doc_.required_string(t, "coordinate", "input '" + u.name + "'");
+                auto it = std::find_if(model_.coordinates.begin(), model_.coordinates.end(),
+                                       [&](const Coordinate& c) { return c.name == on; });
+                if (it == model_.coordinates.end())
+                    throw InputError(doc_.pos_of(t, "coordinate"), "input '" + u.name + "' acts on unknown coordinate '" + on + "'");
+                u.coordinate = static_cast<std::size_t>(it - model_.coordinates.begin());
+                u.unit = doc_.optional_string(t, "unit");
+                if (t.contains("unit")) u.dimension = parse_unit(u.unit, doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
+                u.description = doc_.optional_string(t, "description");
+                model_.inputs.push_back(u);
+            }
+        }
+        // Inputs keep the file's order, as coordinates do: u is a vector of the generated API.
+
+        for (auto& c : model_.coordinates) c.q = GiNaC::realsymbol(c.name, tex_name(c.name, 0));
+        for (auto& c : model_.coordinates) c.dq = GiNaC::realsymbol("d" + c.name, tex_name(c.name, 1));
+        for (auto& c : model_.coordinates) c.ddq = GiNaC::realsymbol("dd" + c.name, tex_name(c.name, 2));
+        for (auto& p : model_.parameters) p.symbol = GiNaC::realsymbol(p.name, tex_name(p.name, 0));
+        for (auto& u : model_.inputs) u.symbol = GiNaC::realsymbol(u.name, tex_name(u.name, 0));
+    }
+
+    // What may appear where: positions, orientation angles, potentials and gravity
+    // are functions of q and the parameters; a rate may hold q and q̇. Anything else is an
+    // error at the name, saying why, not a derivation that fails later or a header that
+    // reads a velocity or an input it is not given.
+    void refuse_outside_configuration() {
+        const std::string position = "a position or orientation depends on the coordinates and parameters only";
+        const std::string potential = "a potential is U(q), a function of the coordinates and parameters only";
+        for (const auto& c : model_.coordinates) {
+            const std::string v = "'d" + c.name + "' is the velocity of coordinate '" + c.name + "': ";
+            const std::string a = "'dd" + c.name + "' is the acceleration of coordinate '" + c.name + "': ";
+            in_position_["d" + c.name] = v + position;
+            in_position_["dd" + c.name] = a + position;
+            in_potential_["d" + c.name] = v + potential + " (a force that depends on velocity is no potential)";
+            in_potential_["dd" + c.name] = a + potential;
+            in_rate_["dd" + c.name] = a + "a rate depends on the coordinates, their velocities and the parameters only";
+        }
+        for (const auto& u : model_.inputs) {
+            const std::string why = "'" + u.name + "' is an input, a generalized force on coordinate '" +
+                                    model_.coordinates[u.coordinate].name + "': ";
+            in_position_[u.name] = why + position;
+            in_potential_[u.name] = why + potential;
+            in_rate_[u.name] = why + "a rate depends on the coordinates, their velocities and the parameters only";
+        }
+    }
+
+    GiNaC::ex expression(const toml::table& t, const std::string& key, const std::string& context, const RefusedNames& refused = {}) {
+        const toml::node* node = t.get(key);
+        if (!node) throw InputError(doc_.pos_of(t), context + " is missing '" + key + "'");
+        return expression(*node, context + " '" + key + "'", refused);
+    }
+
+    GiNaC::ex expression(const toml::node& node, const std::string& context, const RefusedNames& refused = {}) {
+        SourcePos pos = doc_.pos_of(node);
+        if (node.is_integer() || node.is_floating_point()) return GiNaC::numeric(doc_.finite_number(node, context));
+        const auto* s = node.as_string();
+        if (!s) throw InputError(pos, context + " must be an expression in a string, not " + toml_access::type_name(node));
+        return parse_expression(s->get(), table_, doc_.string_positions(node), refused);
+    }
+
+    std::array<GiNaC::ex, 3> vector3(const toml::table& t, const std::string& key, const std::string& context,
+                                     const RefusedNames& refused = {}) {
+        const toml::array& a = doc_.required_array(t, key, context);
+        if (a.size() != 3) throw InputError(doc_.pos_of(a), context + " '" + key + "' must have 3 components, not " + std::to_string(a.size()));
+        return {expression(a[0], context + " " + key + "[0]", refused), expression(a[1], context + " " + key + "[1]", refused),
+                expression(a[2], context + " " + key + "[2]", refused)};
+    }
+
+    void read_bodies() {
+        const toml::array& arr = doc_.required_array(doc_.root(), "bodies", "the model");
+        if (arr.empty()) throw InputError(doc_.pos_of(arr), "the model needs at least one body");
+        for (const toml::node& node : arr) {
+            const toml::table& t = doc_.as_table(node, "each body");
+            for (const char* key : {"parent", "joint", "origin", "com"})
+                if (t.contains(key)) model_.tree_form = true;
+        }
+        if (model_.tree_form) return read_tree(arr);
+        for (const toml::node& node : arr) {
+            const toml::table& t = doc_.as_table(node, "each body");
+            doc_.allow_only(t, {"name", "mass", "position", "rotation", "orientation", "inertia", "potential"});
+            Body b;
+            b.name = doc_.required_string(t, "name", "a body");
+            b.pos = doc_.pos_of(t, "name");
+            claim(b.name, b.pos, "body");
+            std::string ctx = "body '" + b.name + "'";
+            bool has_position = t.contains("position");
+            b.has_mass = t.contains("mass");
+            if (b.has_mass != has_position)
+                throw InputError(b.pos, ctx + " needs both 'mass' and 'position' (of its centre of mass), or neither");
+            if (b.has_mass) {
+                b.mass = expression(t, "mass", ctx);
+                b.position = vector3(t, "position", ctx, in_position_);
+            }
+            if (t.contains("rotation") && (t.contains("orientation") || t.contains("inertia")))
+                throw InputError(doc_.pos_of(t, "rotation"),
+                                 ctx + " gives 'rotation' (scalar form) and 'orientation'/'inertia' (tensor form): choose one");
+            if (t.contains("rotation")) {
+                const toml::table& r = doc_.required_table(t, "rotation", ctx);
+                doc_.allow_only(r, {"inertia", "rate"});
+                b.rotation = Body::Rotation::scalar;
+                b.axis_inertia = expression(r, "inertia", ctx + " rotation");
+                b.rate = expression(r, "rate", ctx + " rotation", in_rate_);
+            } else if (t.contains("orientation") || t.contains("inertia")) {
+                read_tensor_rotation(t, b, ctx);
+            }
+            if (t.contains("potential")) b.potential = expression(t, "potential", ctx, in_potential_);
+            if (!b.has_mass && b.rotation == Body::Rotation::none)
+                throw InputError(b.pos, ctx + " has neither mass and position nor rotational inertia: it adds no kinetic energy");
+            model_.bodies.push_back(std::move(b));
+            body_tables_.push_back(&t);
+        }
+        // Sort with the tables they came from, so later messages still point at the right body.
+        std::vector<std::size_t> order(model_.bodies.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return model_.bodies[a].name < model_.bodies[b].name; });
+        std::vector<Body> bodies;
+        std::vector<const toml::table*> tables;
+        for (std::size_t i : order) {
+            bodies.push_back(model_.bodies[i]);
+            tables.push_back(body_tables_[i]);
+        }
+        model_.bodies = std::move(bodies);
+        body_tables_ = std::move(tables);
+    }
+
+
+    // Tree form: bodies with a parent, a joint, an origin, a centre of mass and an inertia.
+    void read_tree(const toml::array& arr) {
+        std::vector<SourcePos> joint_coordinate_pos(model_.coordinates.size());
+        std::vector<bool> claimed_coordinate(model_.coordinates.size(), false);
+        for (const toml::node& node : arr) {
+            const toml::table& t = doc_.as_table(node, "each body");
+            Body b;
+            b.name = doc_.required_string(t, "name", "a body");
+            b.pos = doc_.pos_of(t, "name");
+            claim(b.name, b.pos, "body");
+            std::string ctx = "body '" + b.name + "'";
+            for (const char* key : {"position", "rotation", "orientation", "potential"})
+                if (t.contains(key))
+                    throw InputError(doc_.pos_of(t, key), ctx + ": '" + key +
+                                     "' belongs to the world form, but this model gives its bodies as a tree "
+                                     "(parent, joint, origin, com): use one form for every body");
+            doc_.allow_only(t, {"name", "parent", "joint", "origin", "mass", "com", "inertia"});
+            if (b.name == "world") throw InputError(b.pos, "'world' names the fixed frame, not a body");
+            b.in_tree = true;
+            b.rotation = Body::Rotation::tensor;
+            b.parent = doc_.optional_string(t, "parent", "world");
+            if (const toml::table* j = doc_.optional_table(t, "joint", ctx)) read_joint(*j, b, ctx, claimed_coordinate, joint_coordinate_pos);
+            if (const toml::table* o = doc_.optional_table(t, "origin", ctx)) {
+                doc_.allow_only(*o, {"xyz", "rpy"});
+                if (o->contains("xyz")) b.origin_xyz = vector3(*o, "xyz", ctx + " origin");
+                if (o->contains("rpy")) b.origin_rpy = vector3(*o, "rpy", ctx + " origin");
+            }
+            b.has_mass = t.contains("mass");
+            if (b.has_mass) b.mass = expression(t, "mass", ctx);
+            if (t.contains("com")) b.com = vector3(t, "com", ctx);
+            if (t.contains("inertia")) read_inertia(t, b, ctx);
+            if (!b.has_mass && (t.contains("com") || t.contains("inertia")))
+                throw InputError(doc_.pos_of(t, t.contains("com") ? "com" : "inertia"),
+                                 ctx + " gives a centre of mass or an inertia but no 'mass'");
+            model_.bodies.push_back(std::move(b));
+            body_tables_.push_back(&t);
+        }
+        for (std::size_t i = 0; i < model_.coordinates.size(); ++i)
+            if (!claimed_coordinate[i])
+                throw InputError(model_.coordinates[i].pos, "coordinate '" + model_.coordinates[i].name +
+                                                                "' is moved by no joint: every coordinate of a tree-form model belongs to one joint");
+        order_tree();
+    }
+
+    void read_joint(const toml::table& j, Body& b, const std::string& ctx, std::vector<bool>& claimed, std::vector<SourcePos>& where) {
+        doc_.allow_only(j, {"type", "axis", "coordinate", "limit"});
+        b.joint.pos = doc_.pos_of(j);
+        std::string type = doc_.optional_string(j, "type", "fixed");
+        if (type == "revolute") b.joint.type = Joint::Type::revolute;
+        else if (type == "prismatic") b.joint.type = Joint::Type::prismatic;
+        else if (type == "fixed") b.joint.type = Joint::Type::fixed;
+        else throw InputError(doc_.pos_of(j, "type"), ctx + " joint type must be \"revolute\", \"prismatic\" or \"fixed\", not \"" + type + "\"");
+        if (b.joint.type == Joint::Type::fixed) {
+            for (const char* key : {"axis", "coordinate"})
+                if (j.contains(key)) throw InputError(doc_.pos_of(j, key), ctx + " has a fixed joint, which takes no '" + key + "'");
+            return;
+        }
+        std::string on = doc_.required_string(j, "coordinate", ctx + " joint");
+        auto it = std::find_if(model_.coordinates.begin(), model_.coordinates.end(), [&](const Coordinate& c) { return c.name == on; });
+        SourcePos cpos = doc_.pos_of(j, "coordinate");
+        if (it == model_.coordinates.end()) throw InputError(cpos, ctx + " joint moves unknown coordinate '" + on + "'");
+        std::size_t k = static_cast<std::size_t>(it - model_.coordinates.begin());
+        if (claimed[k]) throw InputError(cpos, "coordinate '" + on + "' is moved by two joints (first at " + where[k].str() + ")");
+        claimed[k] = true;
+        where[k] = cpos;
+        b.joint.coordinate = k;
+        std::array<GiNaC::ex, 3> axis = j.contains("axis") ? vector3(j, "axis", ctx + " joint") : std::array<GiNaC::ex, 3>{0, 0, 1};
+        SourcePos apos = doc_.pos_of(j, "axis");
+        double norm2 = 0;
+        for (const auto& a : axis) {
+            if (depends_on_state(a)) throw InputError(apos, ctx + " joint axis must not depend on the state");
+            double v = value_of(a, apos, ctx + " joint axis component");
+            norm2 += v * v;
+        }
+        if (!(norm2 > 1e-24)) throw InputError(apos, ctx + " joint axis is zero: a joint needs a direction");
+        // Normalized exactly: [0, 0, 1] stays itself, [1, 1, 0] becomes [1/sqrt(2), 1/sqrt(2), 0].
+        GiNaC::ex n2 = axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2];
+        GiNaC::ex n = GiNaC::sqrt(n2);
+        for (auto& a : axis) a = a / n;
+        b.joint.axis = axis;
+        if (const toml::table* lim = doc_.optional_table(j, "limit", ctx + " joint")) {
+            doc_.allow_only(*lim, {"lower", "upper", "velocity", "effort"});
+            for (const char* key : {"lower", "upper", "velocity", "effort"})
+                if (lim->contains(key)) b.joint.limits.emplace_back(key, expression(*lim, key, ctx + " joint limit"));
+        }
+    }
+
+    void read_inertia(const toml::table& t, Body& b, const std::string& ctx) {
+        const toml::array& rows = doc_.required_array(t, "inertia", ctx);
+        if (rows.size() != 3) throw InputError(doc_.pos_of(rows), ctx + " inertia must be a 3×3 array of arrays");
+        for (unsigned i = 0; i < 3; ++i) {
+            const toml::array* row = rows[i].as_array();
+            if (!row || row->size() != 3) throw InputError(doc_.pos_of(rows[i]), ctx + " inertia row " + std::to_string(i) + " must have 3 entries");
+            for (unsigned j = 0; j < 3; ++j)
+                b.inertia(i, j) = expression((*row)[j], ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+        }
+    }
+
+    // Parents before children (what the recursions need), siblings by name: the file's
+    // layout changes nothing. Unknown parents and cycles are errors at the body.
+    void order_tree() {
+        std::map<std::string, std::size_t> index;
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) index[model_.bodies[i].name] = i;
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            if (b.parent == "world") continue;
+            if (!index.count(b.parent))
+                throw InputError(doc_.pos_of(*body_tables_[i], "parent"), "body '" + b.name + "' has unknown parent '" + b.parent + "'");
+            // Walk up: a chain longer than the number of bodies has a loop.
+            std::string at = b.parent;
+            for (std::size_t steps = 0; at != "world"; ++steps) {
+                if (at == b.name || steps > model_.bodies.size())
+                    throw InputError(doc_.pos_of(*body_tables_[i], "parent"), "body '" + b.name + "' is its own ancestor: the bodies must form a tree");
+                at = model_.bodies[index.at(at)].parent;
+            }
+        }
+        std::vector<std::size_t> order;
+        std::vector<std::string> frontier = {"world"};
+        while (!frontier.empty()) {
+            std::string parent = frontier.front();
+            frontier.erase(frontier.begin());
+            std::vector<std::size_t> children;
+            for (std::size_t i = 0; i < model_.bodies.size(); ++i)
+                if (model_.bodies[i].parent == parent) children.push_back(i);
+            std::sort(children.begin(), children.end(), [&](std::size_t a, std::size_t b) { return model_.bodies[a].name < model_.bodies[b].name; });
+            for (std::size_t c : children) {
+                order.push_back(c);
+                frontier.push_back(model_.bodies[c].name);
+            }
+        }
+        std::vector<Body> bodies;
+        std::vector<const toml::table*> tables;
+        for (std::size_t i : order) {
+            bodies.push_back(model_.bodies[i]);
+            tables.push_back(body_tables_[i]);
+        }
+        model_.bodies = std::move(bodies);
+        body_tables_ = std::move(tables);
+    }
+
+    void read_tensor_rotation(const toml::table& t, Body& b, const std::string& ctx) {
+        if (!t.contains("orientation") || !t.contains("inertia"))
+            throw InputError(b.pos, ctx + " needs both 'orientation' and 'inertia' for the tensor form");
+        b.rotation = Body::Rotation::tensor;
+        const toml::array& o = doc_.required_array(t, "orientation", ctx);
+        for (const toml::node& n : o) {
+            const toml::table& r = doc_.as_table(n, ctx + " each orientation factor");
+            doc_.allow_only(r, {"axis", "angle"});
+            std::string axis = doc_.required_string(r, "axis", ctx + " orientation factor");
+            if (axis != "x" && axis != "y" && axis != "z")
+                throw InputError(doc_.pos_of(r, "axis"), ctx + " orientation axis must be \"x\", \"y\" or \"z\", not \"" + axis + "\"");
+            b.orientation.push_back({axis[0], expression(r, "angle", ctx + " orientation factor", in_position_)});
+        }
+        read_inertia(t, b, ctx);
+    }
+
+    // Dissipation per coordinate, the Rayleigh function and the input maps.
+    void read_generalized_forces() {
+        const std::size_t n = model_.nq();
+        for (std::size_t i = 0; i < n; ++i) {
+            Coordinate& c = model_.coordinates[i];
+            const toml::table& t = *coordinate_tables_[i];
+            std::string ctx = "coordinate '" + c.name + "'";
+            auto constant = [&](const char* key, GiNaC::ex& value, SourcePos& pos, bool positive) {
+                if (!t.contains(key)) return;
+                pos = doc_.pos_of(t, key);
+                value = expression(t, key, ctx);
+                if (depends_on_state(value))
+                    throw InputError(pos, ctx + " '" + key + "' must be a constant of the parameters, not depend on the state "
+                                          "or the inputs (a state-dependent dissipation is a Rayleigh function: 'dissipation')");
+                double v = value_of(value, pos, ctx + " '" + key + "'");
+                if (positive && !(v > 0))
+                    throw InputError(pos, ctx + " '" + key + "' must be positive (the velocity over which Coulomb friction "
+                                          "changes sign), got " + toml_access::format_double(v));
+                if (!positive && !(v >= 0))
+                    throw InputError(pos, ctx + " '" + key + "' must not be negative (it would add energy), got " +
+                                          toml_access::format_double(v));
+            };
+            constant("damping", c.damping, c.damping_pos, false);
+            constant("coulomb", c.coulomb, c.coulomb_pos, false);
+            constant("coulomb_smoothing", c.coulomb_smoothing, c.coulomb_smoothing_pos, true);
+            if (t.contains("coulomb") && !t.contains("coulomb_smoothing"))
+                throw InputError(c.coulomb_pos, ctx + " gives 'coulomb' without 'coulomb_smoothing': Coulomb friction is "
+                                                "smoothed as Fc*v/sqrt(v^2 + eps^2), give the velocity eps");
+            if (t.contains("coulomb_smoothing") && !t.contains("coulomb"))
+                throw InputError(c.coulomb_smoothing_pos, ctx + " gives 'coulomb_smoothing' without 'coulomb'");
+        }
+        if (doc_.root().contains("dissipation")) {
+            model_.dissipation_pos = doc_.pos_of(doc_.root(), "dissipation");
+            model_.dissipation = expression(doc_.root(), "dissipation", "the model");
+            for (const auto& u : model_.inputs)
+                if (model_.dissipation.has(u.symbol))
+                    throw InputError(model_.dissipation_pos, "the dissipation function R(q, dq) must not depend on input '" + u.name +
+                                                                 "': an input acts through its own 'generalized_force'");
+            for (const auto& c : model_.coordinates)
+                if (model_.dissipation.has(c.ddq))
+                    throw InputError(model_.dissipation_pos, "the dissipation function R(q, dq) must not depend on the acceleration dd" + c.name);
+        }
+        for (std::size_t k = 0; k < model_.inputs.size(); ++k) {
+            Input& u = model_.inputs[k];
+            if (!u.mapped) {
+                u.generalized_force.assign(n, GiNaC::ex(0));
+                u.generalized_force[u.coordinate] = u.symbol;
+                continue;
+            }
+            const toml::table& t = *input_tables_[k];
+            std::string ctx = "input '" + u.name + "' generalized_force";
+            const toml::array& a = doc_.required_array(t, "generalized_force", "input '" + u.name + "'");
+            if (a.size() != n)
+                throw InputError(doc_.pos_of(a), ctx + " must have one entry a coordinate (" + std::to_string(n) + "), not " +
+                                                     std::to_string(a.size()));
+            bool acts = false;
+            for (std::size_t i = 0; i < n; ++i) {
+                SourcePos pos = doc_.pos_of(a[i]);
+                GiNaC::ex f = expression(a[i], ctx + "[" + std::to_string(i) + "] (on " + model_.coordinates[i].name + ")");
+                for (const auto& other : model_.inputs)
+                    if (other.name != u.name && f.has(other.symbol))
+                        throw InputError(pos, ctx + " on " + model_.coordinates[i].name + " uses input '" + other.name +
+                                                  "': each input's map may use only its own input");
+                for (const auto& c : model_.coordinates)
+                    if (f.has(c.ddq))
+                        throw InputError(pos, ctx + " on " + model_.coordinates[i].name + " depends on the acceleration dd" + c.name +
+                                                  ": a generalized force may depend on q, dq and the parameters only");
+                // Affine in u: its derivative must be free of u (so B = df/du is the map itself).
+                GiNaC::ex slope = GiNaC::normal(GiNaC::expand(f.diff(u.symbol)));
+                if (slope.has(u.symbol))
+                    throw InputError(pos, ctx + " on " + model_.coordinates[i].name + " is not affine in " + u.name +
+                                              " (its derivative by " + u.name + " is " + format_expression(slope) +
+                                              "): an input map must be a*" + u.name + " + c with a, c free of " + u.name);
+                acts = acts || !slope.is_zero();
+                u.generalized_force.push_back(f);
+                u.generalized_force_pos.push_back(pos);
+            }
+            if (!acts)
+                throw InputError(doc_.pos_of(a), ctx + " does not depend on " + u.name + ": the input would act on nothing");
+        }
+    }
+
+    void read_potentials() {
+        if (doc_.root().contains("potential")) model_.potential = expression(doc_.root(), "potential", "the model", in_potential_);
+        if (doc_.root().contains("gravity")) {
+            model_.has_gravity = true;
+            model_.gravity = vector3(doc_.root(), "gravity", "the model", in_potential_);
+        }
+    }
+
+    // Units and dimensions (README, "Units"): every field against the dimension its place in the
+    // mechanics gives it, before any derivation, so that a position missing its length factor is
+    // an error at that position. With every input of K and U checked, every term of K and U is in
+    // J (tests/test_units.cpp checks the derived K, U and equations of every model).
+    void check_dimensions() {
+        const Dimension one, kg = Dimension::mass(), m = Dimension::length(), s = Dimension::time();
+        const Dimension inertia = kg * m.pow(2), energy = Dimension::energy();
+        if (model_.tree_form) joint_coordinate_units();
+        input_units();
+        const DimensionAnalysis dims = dimension_analysis(model_);
+        auto check = [&](const GiNaC::ex& e, const toml::node& node, const std::optional<Dimension>& want, const std::string& what) {
+            dims.expect(e, want, doc_.pos_of(node), what);
+        };
+        auto check_vector = [&](const std::array<GiNaC::ex, 3>& v, const toml::table& t, const std::string& key, const Dimension& want,
+                                const std::string& what) {
+            if (const toml::array* a = t.get_as<toml::array>(key))
+                for (std::size_t k = 0; k < 3; ++k) check(v[k], (*a)[k], want, what + "[" + std::to_string(k) + "]");
+        };
+        auto check_inertia = [&](const Body& b, const toml::table& t, const std::string& ctx) {
+            const toml::array* rows = t.get_as<toml::array>("inertia");
+            for (unsigned i = 0; rows && i < 3; ++i)
+                for (unsigned j = 0; j < 3; ++j)
+                    check(b.inertia(i, j), *(*rows)[i].as_array()->get(j), inertia,
+                          ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+        };
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            const toml::table& t = *body_tables_[i];
+            const std::string ctx = "body '" + b.name + "'";
+            if (b.has_mass) check(b.mass, *t.get("mass"), kg, ctx + " mass");
+            check_inertia(b, t, ctx);
+            if (b.in_tree) {
+                check_vector(b.com, t, "com", m, ctx + " com");
+                if (const toml::table* o = t.get_as<toml::table>("origin")) {
+                    check_vector(b.origin_xyz, *o, "xyz", m, ctx + " origin xyz");
+                    check_vector(b.origin_rpy, *o, "rpy", one, ctx + " origin rpy");
+                }
+                const toml::table* j = t.get_as<toml::table>("joint");
+                if (!j || b.joint.type == Joint::Type::fixed) continue;
+                // The axis is normalized: its components are checked to agree, and come out pure numbers.
+                check_vector(b.joint.axis, *j, "axis", one, ctx + " joint axis");
+                const std::optional<Dimension>& q = model_.coordinates[b.joint.coordinate].dimension;
+                const toml::table* limit = j->get_as<toml::table>("limit");
+                for (const auto& [key, e] : b.joint.limits) {
+                    std::optional<Dimension> want = q;
+                    if (q && key == "velocity") want = *q / s;
+                    if (key == "effort") want = generalized_force_dimension(model_, b.joint.coordinate);
+                    check(e, *limit->get(key), want, ctx + " joint limit " + key);
+                }
+                continue;
+            }
+            check_vector(b.position, t, "position", m, ctx + " position");
+            if (const toml::table* r = t.get_as<toml::table>("rotation")) {
+                check(b.axis_inertia, *r->get("inertia"), inertia, ctx + " rotation inertia");
+                check(b.rate, *r->get("rate"), one / s, ctx + " rotation rate");
+            }
+            if (const toml::array* o = t.get_as<toml::array>("orientation"))
+                for (std::size_t k = 0; k < b.orientation.size(); ++k)
+                    check(b.orientation[k].angle, *(*o)[k].as_table()->get("angle"), one,
+                          ctx + " orientation[" + std::to_string(k) + "] angle");
+            if (t.contains("potential")) check(b.potential, *t.get("potential"), energy, ctx + " potential");
+        }
+        if (doc_.root().contains("potential")) check(model_.potential, *doc_.root().get("potential"), energy, "the model's potential");
+        if (model_.has_gravity) check_vector(model_.gravity, doc_.root(), "gravity", m / s.pow(2), "gravity");
+        // Dissipation and input maps: generalized forces of each coordinate.
+        for (std::size_t i = 0; i < model_.nq(); ++i) {
+            const Coordinate& c = model_.coordinates[i];
+            const std::optional<Dimension> force = generalized_force_dimension(model_, i);
+            std::optional<Dimension> rate, per_rate;
+            if (c.dimension) rate = *c.dimension / s;
+            if (force && rate) per_rate = *force / *rate;
+            const std::string ctx = "coordinate '" + c.name + "'";
+            if (!c.damping.is_zero()) dims.expect(c.damping, per_rate, c.damping_pos, ctx + " damping (force per unit of rate)");
+            if (!c.coulomb.is_zero()) {
+                dims.expect(c.coulomb, force, c.coulomb_pos, ctx + " coulomb (a generalized force)");
+                dims.expect(c.coulomb_smoothing, rate, c.coulomb_smoothing_pos, ctx + " coulomb_smoothing (a rate)");
+            }
+            for (const Input& u : model_.inputs)
+                if (u.mapped)
+                    dims.expect(u.generalized_force[i], force, u.generalized_force_pos[i],
+                                "input '" + u.name + "' generalized_force on " + c.name + " (a generalized force)");
+        }
+        if (!model_.dissipation.is_zero()) dims.expect(model_.dissipation, energy / s, model_.dissipation_pos, "the dissipation function (a power)");
+    }
+
+    // A revolute joint turns its coordinate by an angle, a prismatic one moves it by a length: a
+    // coordinate without a unit takes it (rad or m); one with a unit must have that dimension.
+    void joint_coordinate_units() {
+        const toml::array& coords = *doc_.root().get_as<toml::array>("coordinates");
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            if (b.joint.type == Joint::Type::fixed) continue;
+            const bool revolute = b.joint.type == Joint::Type::revolute;
+            const Dimension want = revolute ? Dimension() : Dimension::length();
+            Coordinate& c = model_.coordinates[b.joint.coordinate];
+            if (!c.dimension) {
+                c.unit = revolute ? "rad" : "m";
+                c.dimension = want;
+            } else if (*c.dimension != want) {
+                throw InputError(doc_.pos_of(*coords[b.joint.coordinate].as_table(), "unit"),
+                                 "coordinate '" + c.name + "' unit '" + c.unit + "' is " + c.dimension->describe() + ", but body '" +
+                                     b.name + "' moves it with a " + (revolute ? "revolute" : "prismatic") + " joint (at " +
+                                     b.joint.pos.str() + "), which needs " + (revolute ? "an angle (rad)" : "a length (m)"));
+            }
+        }
+    }
+
+    // An input is a generalized force on its coordinate: energy per unit of it (N for m, N*m for
+    // rad). A unit it does not give is that one.
+    void input_units() {
+        const toml::array* arr = doc_.root().get_as<toml::array>("inputs");
+        for (std::size_t k = 0; k < model_.inputs.size(); ++k) {
+            Input& u = model_.inputs[k];
+            if (u.mapped) continue;  // its own unit (V, A, ...); its map is checked in check_dimensions
+            const Coordinate& c = model_.coordinates[u.coordinate];
+            std::optional<Dimension> want = generalized_force_dimension(model_, u.coordinate);
+            if (!want) continue;
+            if (u.dimension && *u.dimension != *want)
+                throw InputError(doc_.pos_of(*(*arr)[k].as_table(), "unit"),
+                                 "input '" + u.name + "' is a generalized force on coordinate '" + c.name + "' (unit '" + c.unit +
+                                     "'), so its unit must be energy per unit of " + c.name + ", " + want->describe() + "; '" + u.unit +
+                                     "' is " + u.dimension->describe());
+            u.dimension = want;
+        }
+    }
+
+    double value_of(const GiNaC::ex& e, const SourcePos& pos, const std::string& what) {
+        GiNaC::ex v = GiNaC::evalf(e.subs(model_.parameter_values()));
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+            throw InputError(pos, what + " must be a real constant of the parameters, got " + to_string(e));
+        double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+        if (!std::isfinite(d)) throw InputError(pos, what + " is not finite at the parameters' values");
+        return d;
+    }
+
+    bool depends_on_state(const GiNaC::ex& e) const {
+        for (const auto& c : model_.coordinates)
+            if (e.has(c.q) || e.has(c.dq) || e.has(c.ddq)) return true;
+        for (const auto& u : model_.inputs)
+            if (e.has(u.symbol)) return true;
+        return false;
+    }
+
+    void validate_physics() {
+        for (const auto& p : model_.parameters) {
+            bool mass = p.dimension == Dimension::mass();
+            if ((mass || p.dimension == Dimension::length()) && !(p.value > 0))
+                throw InputError(p.pos, "parameter '" + p.name + "' is a " + (mass ? "mass" : "length") +
+                                            " and must be positive, got " + toml_access::format_double(p.value));
+        }
+        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+            const Body& b = model_.bodies[i];
+            const toml::table& t = *body_tables_[i];
+            std::string ctx = "body '" + b.name + "'";
+            if (b.has_mass) {
+                SourcePos pos = doc_.pos_of(t, "mass");
+                if (depends_on_state(b.mass)) throw InputError(pos, ctx + " mass must not depend on the state");
+                double m = value_of(b.mass, pos, ctx + " mass");
+                if (!(m > 0)) throw InputError(pos, ctx + " mass must be positive, got " + toml_access::format_double(m));
+            }
+            if (b.rotation == Body::Rotation::scalar) {
+                SourcePos pos = doc_.pos_of(*t.get_as<toml::table>("rotation"), "inertia");
+                if (depends_on_state(b.axis_inertia)) throw InputError(pos, ctx + " moment of inertia must not depend on the state");
+                double I = value_of(b.axis_inertia, pos, ctx + " moment of inertia");
+                if (!(I >= 0)) throw InputError(pos, ctx + " moment of inertia must not be negative, got " + toml_access::format_double(I));
+            }
+            if (b.rotation == Body::Rotation::tensor) validate_inertia_tensor(b, doc_.pos_of(t, "inertia"), ctx);
+        }
+        for (std::size_t i = 0; i < model_.bodies.size() && model_.tree_form; ++i) {
+            const Body& b = model_.bodies[i];
+            const toml::table& t = *body_tables_[i];
+            auto constant = [&](const std::array<GiNaC::ex, 3>& v, const SourcePos& pos, const std::string& what) {
+                for (const auto& x : v)
+                    if (depends_on_state(x)) throw InputError(pos, "body '" + b.name + "' " + what + " must not depend on the state");
+            };
+            if (const toml::table* o = t.get_as<toml::table>("origin")) {
+                constant(b.origin_xyz, doc_.pos_of(*o, "xyz"), "origin xyz");
+                constant(b.origin_rpy, doc_.pos_of(*o, "rpy"), "origin rpy");
+            }
+            constant(b.com, doc_.pos_of(t, "com"), "com");
+        }
+        // Dissipation only removes energy: a Rayleigh function that adds some is a modelling error.
+        if (!model_.dissipation.is_zero()) {
+            DissipationPower power = dissipation_power(model_, dissipation_samples);
+            if (!power.passed)
+                throw InputError(model_.dissipation_pos, "the dissipation function adds energy: its forces -dR/ddq have power Qd.dq > 0 " +
+                                                             power.where + " (R must be non-negative definite in the velocities, e.g. b*dq^2/2)");
+        }
+        // A coordinate that no expression mentions leaves a zero row in M (tree form: every
+        // coordinate has its joint, checked while reading).
+        for (std::size_t i = 0; i < model_.coordinates.size() && !model_.tree_form; ++i) {
+            const Coordinate& c = model_.coordinates[i];
+            bool used = false;
+            auto uses = [&](const GiNaC::ex& e) { return e.has(c.q) || e.has(c.dq); };
+            for (const Body& b : model_.bodies) {
+                for (const auto& x : b.position) used = used || uses(x);
+                used = used || uses(b.rate) || uses(b.potential);
+                for (const auto& r : b.orientation) used = used || uses(r.angle);
+            }
+            if (!used) throw InputError(c.pos, "coordinate '" + c.name + "' appears in no position, rate or orientation: the model cannot move it");
+        }
+    }
+
+    void validate_inertia_tensor(const Body& b, const SourcePos& pos, const std::string& ctx) {
+        Eigen::Matrix3d J;
+        for (unsigned i = 0; i < 3; ++i)
+            for (unsigned j = 0; j < 3; ++j) {
+                if (depends_on_state(b.inertia(i, j))) throw InputError(pos, ctx + " inertia must not depend on the state");
+                J(i, j) = value_of(b.inertia(i, j), pos, ctx + " inertia entry");
+            }
+        if ((J - J.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + J.cwiseAbs().maxCoeff()))
+            throw InputError(pos, ctx + " inertia tensor must be symmetric");
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(J);
+        Eigen::Vector3d k = eig.eigenvalues();  // ascending
+        double scale = std::max(1e-300, k.cwiseAbs().maxCoeff());
+        if (k(0) < -1e-12 * scale)
+            throw InputError(pos, ctx + " inertia tensor is not positive semi-definite (principal moment " + toml_access::format_double(k(0)) + ")");
+        // Principal moments of a real body obey the triangle inequality: k0 + k1 >= k2.
+        if (k(0) + k(1) < k(2) * (1 - 1e-9))
+            throw InputError(pos, ctx + " inertia tensor breaks the triangle inequality (principal moments " +
+                                      toml_access::format_double(k(0)) + ", " + toml_access::format_double(k(1)) + ", " +
+                                      toml_access::format_double(k(2)) + "): no rigid body has it");
+    }
+
+    static std::string to_string(const GiNaC::ex& e) {
+        std::ostringstream s;
+        s << e;
+        return s.str();
+    }
+
+    static std::string tex_name(const std::string& name, int dots) {
+        static const std::set<std::string> greek = {"alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta",
+                                                    "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma",
+                                                    "tau", "upsilon", "phi", "chi", "psi", "omega"};
+        std::size_t digits = name.size();
+        while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+        std::string stem = name.substr(0, digits), sub = name.substr(digits);
+        std::string tex = greek.count(stem) ? "\\" + stem : stem;
+        if (dots == 1) tex = "\\dot{" + tex + "}";
+        if (dots == 2) tex = "\\ddot{" + tex + "}";
+        if (!sub.empty()) tex += "_{" + sub + "}";
+        return tex;
+    }
+
+    toml_access::Document doc_;
+    Model model_;
+    SymbolTable table_;
+    RefusedNames in_position_, in_potential_, in_rate_;  // see refuse_outside_configuration()
+    std::map<std::string, SourcePos> claimed_;
+    std::vector<const toml::table*> body_tables_;
+    std::vector<const toml::table*> coordinate_tables_, input_tables_;
+};
+
+}  // namespace
+
+Model load_model_text(const std::string& text, const std::string& display_path) {
+    toml::table root = toml_access::parse(text, display_path, "model");
+    return ModelReader(root, display_path, text).read();
+}
+
+}  // namespace derive

@@ -1,0 +1,955 @@
+// URDF → tree-form model file: urdfdom reads the robot; a small XML scan adds what urdfdom
+// does not keep (the document order of joints, line numbers, the rpy text as written).
+#include "io/urdf_import.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <locale>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "base/diagnostics.hpp"
+#include "base/identifiers.hpp"
+#include "base/input_file.hpp"
+
+namespace derive {
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// A minimal XML scan: elements, attributes and their lines. urdfdom parses the same text
+// with TinyXML, which keeps no order across its maps and no lines; this scan gives the
+// messages their lines and the coordinates their document order. It accepts what XML 1.0
+// allows in robot files (declarations, comments, CDATA, DOCTYPE, entities) and reports the
+// first malformation with its line and column.
+
+/// A name as it may appear in a comment or a description: one line, printable.
+std::string printable(const std::string& s) {
+    std::string out;
+    for (unsigned char c : s) out += (c < 0x20 || c == 0x7F) ? '?' : static_cast<char>(c);
+    return out;
+}
+
+struct XmlElement {
+    std::string name;
+    int line = 0, column = 0;
+    std::vector<std::pair<std::string, std::string>> attributes;
+    std::vector<XmlElement> children;
+
+    const std::string* attribute(const std::string& key) const {
+        for (const auto& [k, v] : attributes)
+            if (k == key) return &v;
+        return nullptr;
+    }
+    const XmlElement* child(const std::string& key) const {
+        for (const auto& c : children)
+            if (c.name == key) return &c;
+        return nullptr;
+    }
+};
+
+class XmlScanner {
+public:
+    XmlScanner(const std::string& text, std::string file) : s_(text), file_(std::move(file)) {}
+
+    XmlElement document_element() {
+        std::vector<XmlElement> stack;
+        XmlElement root;
+        bool have_root = false;
+        if (starts("\xEF\xBB\xBF")) i_ = 3;  // a UTF-8 byte order mark (CAD exporters write one)
+        while (i_ < s_.size()) {
+            if (s_[i_] != '<') {
+                if (stack.empty() && !std::isspace(static_cast<unsigned char>(s_[i_])))
+                    fail("text outside the document element");
+                advance();
+                continue;
+            }
+            if (starts("<!--")) {
+                skip_past("-->", "comment");
+            } else if (starts("<![CDATA[")) {
+                if (stack.empty()) fail("CDATA outside the document element");
+                skip_past("]]>", "CDATA section");
+            } else if (starts("<?")) {
+                skip_past("?>", "processing instruction");
+            } else if (starts("<!")) {
+                skip_declaration();
+            } else if (starts("</")) {
+                int line = line_, column = column_;
+                advance(2);
+                std::string name = read_name();
+                skip_space();
+                if (peek() != '>') fail("expected '>' to close </" + name);
+                advance();
+                if (stack.empty()) fail_at(line, column, "closing tag </" + name + "> without an opening tag");
+                if (stack.back().name != name)
+                    fail_at(line, column, "closing tag </" + name + "> does not match <" + stack.back().name + "> (line " +
+                                              std::to_string(stack.back().line) + ")");
+                XmlElement done = std::move(stack.back());
+                stack.pop_back();
+                if (stack.empty()) {
+                    root = std::move(done);
+                    have_root = true;
+                } else {
+                    stack.back().children.push_back(std::move(done));
+                }
+            } else {
+                if (stack.empty() && have_root) fail("a second document element: an XML file has one");
+                XmlElement e = open_tag();
+                if (!self_closed_) stack.push_back(std::move(e));
+            }
+            if (self_closed_) {
+                self_closed_ = false;
+                if (stack.empty()) {
+                    root = std::move(pending_);
+                    have_root = true;
+                } else {
+                    stack.back().children.push_back(std::move(pending_));
+                }
+            }
+        }
+        if (!stack.empty())
+            fail_at(stack.back().line, stack.back().column, "element <" + stack.back().name + "> is never closed");
+        if (!have_root) fail_at(1, 1, "no XML element: not a URDF file");
+        return root;
+    }
+
+private:
+    char peek(std::size_t k = 0) const { return i_ + k < s_.size() ? s_[i_ + k] : '\0'; }
+    bool starts(const char* t) const { return s_.compare(i_, std::char_traits<char>::length(t), t) == 0; }
+    void advance(std::size_t n = 1) {
+        for (; n > 0 && i_ < s_.size(); --n, ++i_) {
+            if (s_[i_] == '\n') {
+                ++line_;
+                column_ = 1;
+            } else if ((static_cast<unsigned char>(s_[i_]) & 0xC0) != 0x80) {
+                ++column_;  // columns count characters, not UTF-8 continuation bytes
+            }
+        }
+    }
+    void skip_space() {
+        while (std::isspace(static_cast<unsigned char>(peek()))) advance();
+    }
+    [[noreturn]] void fail(const std::string& what) const { fail_at(line_, column_, what); }
+    [[noreturn]] void fail_at(int line, int column, const std::string& what) const {
+        throw InputError({file_, line, column}, "malformed XML: " + printable(what));
+    }
+    void skip_past(const char* end, const char* what) {
+        int line = line_, column = column_;
+        std::size_t at = s_.find(end, i_);
+        if (at == std::string::npos) fail_at(line, column, std::string(what) + " is never closed");
+        advance(at + std::char_traits<char>::length(end) - i_);
+    }
+    void skip_declaration() {  // <!DOCTYPE ...> with an optional [internal subset]
+        int line = line_, column = column_;
+        int depth = 0;
+        char quote = 0;
+        while (i_ < s_.size()) {
+            char c = s_[i_];
+            if (quote) {
+                if (c == quote) quote = 0;
+            } else if (c == '"' || c == '\'') {
+                quote = c;
+            } else if (c == '[') {
+                ++depth;
+            } else if (c == ']') {
+                --depth;
+            } else if (c == '>' && depth <= 0) {
+                advance();
+                return;
+            }
+            advance();
+        }
+        fail_at(line, column, "declaration <!...> is never closed");
+    }
+    static bool name_char(char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '-' || c == '.' ||
+               (static_cast<unsigned char>(c) & 0x80);
+    }
+    std::string read_name() {
+        std::size_t start = i_;
+        char c = peek();
+        if (!(std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':' || (static_cast<unsigned char>(c) & 0x80)))
+            fail(c ? std::string("expected a name, found '") + c + "'" : "unexpected end of file");
+        while (name_char(peek())) advance();
+        return s_.substr(start, i_ - start);
+    }
+    std::string decode(const std::string& raw, int line, int column) const {
+        std::string out;
+        for (std::size_t k = 0; k < raw.size(); ++k) {
+            if (raw[k] != '&') {
+                out += raw[k];
+                continue;
+            }
+            std::size_t semi = raw.find(';', k);
+            if (semi == std::string::npos) fail_at(line, column, "'&' without ';' in an attribute value");
+            std::string entity = raw.substr(k + 1, semi - k - 1);
+            static const std::map<std::string, std::string> named = {
+                {"amp", "&"}, {"lt", "<"}, {"gt", ">"}, {"quot", "\""}, {"apos", "'"}};
+            if (auto it = named.find(entity); it != named.end()) {
+                out += it->second;
+            } else if (entity.size() > 1 && entity[0] == '#') {
+                bool hex = entity[1] == 'x';
+                unsigned long code = 0;
+                const char* first = entity.data() + (hex ? 2 : 1);
+                auto [p, ec] = std::from_chars(first, entity.data() + entity.size(), code, hex ? 16 : 10);
+                if (ec != std::errc() || p != entity.data() + entity.size() || code == 0 || code > 0x10FFFF)
+                    fail_at(line, column, "bad character reference &" + entity + ";");
+                append_utf8(out, code);
+            } else {
+                fail_at(line, column, "unknown entity &" + entity + ";");
+            }
+            k = semi;
+        }
+        return out;
+    }
+    static void append_utf8(std::string& out, unsigned long c) {
+        if (c < 0x80) {
+            out += static_cast<char>(c);
+        } else if (c < 0x800) {
+            out += static_cast<char>(0xC0 | (c >> 6));
+            out += static_cast<char>(0x80 | (c & 0x3F));
+        } else if (c < 0x10000) {
+            out += static_cast<char>(0xE0 | (c >> 12));
+            out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+            out += static_cast<char>(0x80 | (c & 0x3F));
+        } else {
+            out += static_cast<char>(0xF0 | (c >> 18));
+            out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+            out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+            out += static_cast<char>(0x80 | (c & 0x3F));
+        }
+    }
+    /// Reads <name attr="v" ...> or <name .../>. A self-closing element is left in pending_
+    /// (and an empty element returned), an open one is returned for the stack.
+    XmlElement open_tag() {
+        XmlElement e;
+        e.line = line_;
+        e.column = column_;
+        advance();  // '<'
+        e.name = read_name();
+        for (;;) {
+            bool spaced = std::isspace(static_cast<unsigned char>(peek()));
+            skip_space();
+            char c = peek();
+            if (c == '>') {
+                advance();
+                return e;
+            }
+            if (c == '/') {
+                advance();
+                if (peek() != '>') fail("expected '>' after '/' in <" + e.name);
+                advance();
+                pending_ = std::move(e);
+                self_closed_ = true;
+                return {};
+            }
+            if (c == '\0') fail_at(e.line, e.column, "tag <" + e.name + " is never closed");
+            if (!spaced) fail(std::string("expected a space, '>' or '/>' in <") + e.name + ", found '" + c + "'");
+            int line = line_, column = column_;
+            std::string key = read_name();
+            skip_space();
+            if (peek() != '=') fail("attribute '" + key + "' of <" + e.name + "> needs '=' and a quoted value");
+            advance();
+            skip_space();
+            char quote = peek();
+            if (quote != '"' && quote != '\'') fail("the value of attribute '" + key + "' must be quoted");
+            advance();
+            std::size_t end = s_.find(quote, i_);
+            if (end == std::string::npos) fail_at(line, column, "the value of attribute '" + key + "' is never closed");
+            std::string raw = s_.substr(i_, end - i_);
+            if (raw.find('<') != std::string::npos) fail_at(line, column, "'<' in the value of attribute '" + key + "'");
+            advance(end + 1 - i_);
+            for (const auto& [k, v] : e.attributes)
+                if (k == key) fail_at(line, column, "attribute '" + key + "' given twice in <" + e.name + ">");
+            e.attributes.emplace_back(key, decode(raw, line, column));
+        }
+    }
+
+    const std::string& s_;
+    std::string file_;
+    std::size_t i_ = 0;
+    int line_ = 1, column_ = 1;
+    XmlElement pending_;
+    bool self_closed_ = false;
+};
+
+// ---------------------------------------------------------------------------------------
+// urdfdom reports through console_bridge: collect its messages instead of printing them.
+
+class MessageCollector : public console_bridge::OutputHandler {
+public:
+    MessageCollector() { console_bridge::useOutputHandler(this); }
+    ~MessageCollector() override { console_bridge::restorePreviousOutputHandler(); }
+    MessageCollector(const MessageCollector&) = delete;
+    MessageCollector& operator=(const MessageCollector&) = delete;
+
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level == console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
+        if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN) warnings.push_back(text);
+    }
+    std::vector<std::string> errors, warnings;
+};
+
+// ---------------------------------------------------------------------------------------
+// Text helpers for the model file.
+
+/// The shortest decimal text that reads back as exactly `v` (a TOML float).
+std::string number(double v) {
+    if (v == 0) return "0.0";  // also -0
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string s(buf, r.ptr);
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s;
+}
+
+/// A TOML basic string.
+std::string quoted(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+        } else if (c < 0x20 || c == 0x7F) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04X", c);
+            out += buf;
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out + "\"";
+}
+
+
+/// A number as the text urdfdom and TinyXML read it: space-separated, C locale.
+bool parse_triple(const std::string& text, std::array<double, 3>& out) {
+    std::istringstream in(text);
+    in.imbue(std::locale::classic());
+    for (double& v : out)
+        if (!(in >> v)) return false;
+    std::string rest;
+    return !(in >> rest);
+}
+
+/// Text that remembers, for each of its lines, the line of the URDF it came from (0: none),
+/// so that a message about the model file can point into the URDF.
+class SourcedText {
+public:
+    /// The stream for text from URDF line `urdf_line`; a line belongs to the call that ends it.
+    std::ostringstream& at(int urdf_line) {
+        flush();
+        line_ = urdf_line;
+        return pending_;
+    }
+    void append(SourcedText& other) {
+        flush();
+        other.flush();
+        text_ += other.text_;
+        lines_.insert(lines_.end(), other.lines_.begin(), other.lines_.end());
+    }
+    std::string text() {
+        flush();
+        return text_;
+    }
+    std::vector<int> lines() {
+        flush();
+        return lines_;
+    }
+
+private:
+    void flush() {
+        std::string t = pending_.str();
+        pending_.str("");
+        text_ += t;
+        lines_.insert(lines_.end(), static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')), line_);
+    }
+    std::ostringstream pending_;
+    std::string text_;
+    std::vector<int> lines_;
+    int line_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------
+
+struct LinkInfo {
+    const XmlElement* xml = nullptr;
+    urdf::LinkConstSharedPtr link;
+    std::string id;              // body name
+    std::string parent_joint;    // URDF name ("" for the root)
+    std::vector<std::string> child_joints;  // in document order
+};
+
+struct JointInfo {
+    const XmlElement* xml = nullptr;
+    urdf::JointConstSharedPtr joint;
+    std::string id;  // identifier (coordinate name for a moving joint)
+    bool moving = false;
+};
+
+struct Param {
+    std::string name;
+    double value;
+    std::string unit, description;
+    int line;  // in the URDF
+};
+
+class Importer {
+public:
+    Importer(const std::string& text, std::string file, std::string name_override)
+        : text_(text), file_(std::move(file)), name_override_(std::move(name_override)) {}
+
+    UrdfImport run() {
+        xml_ = XmlScanner(text_, file_).document_element();
+        if (xml_.name != "robot")
+            throw InputError(pos(xml_), "not a URDF file: the document element is <" + printable(xml_.name) + ">, not <robot>");
+        index();
+        check_structure();
+        parse_with_urdfdom();
+        check_joints();
+        check_links();
+        assign_names();
+        emit();
+        return std::move(result_);
+    }
+
+private:
+    SourcePos pos(const XmlElement& e) const { return {file_, e.line, e.column}; }
+    SourcePos pos(const XmlElement* e) const { return e ? pos(*e) : SourcePos{file_, 0, 0}; }
+    std::string joint_what(const std::string& name) const { return "joint '" + printable(name) + "'"; }
+    std::string link_what(const std::string& name) const { return "link '" + printable(name) + "'"; }
+    void warn(const XmlElement* e, const std::string& what) {
+        result_.diagnostics.push_back({pos(e), Diagnostic::Severity::warning, what});
+    }
+
+    // Links and joints as the document lists them (urdfdom's maps are alphabetical).
+    void index() {
+        for (const XmlElement& e : xml_.children) {
+            if (e.name != "link" && e.name != "joint") continue;
+            const std::string* name = e.attribute("name");
+            if (!name) throw InputError(pos(e), "<" + e.name + "> without a name");
+            if (e.name == "link") {
+                if (links_.count(*name))
+                    throw InputError(pos(e), "two links named '" + printable(*name) + "' (the first at line " +
+                                                 std::to_string(links_[*name].xml->line) + ")");
+                links_[*name].xml = &e;
+                link_order_.push_back(*name);
+            } else {
+                if (joints_.count(*name))
+                    throw InputError(pos(e), "two joints named '" + printable(*name) + "' (the first at line " +
+                                                 std::to_string(joints_[*name].xml->line) + ")");
+                joints_[*name].xml = &e;
+                joint_order_.push_back(*name);
+            }
+        }
+        if (links_.empty()) throw InputError(pos(xml_), "the robot has no <link>");
+    }
+
+    std::string link_attribute(const XmlElement& joint, const char* which) const {
+        const XmlElement* e = joint.child(which);
+        const std::string* name = joint.attribute("name");
+        if (!e) throw InputError(pos(joint), joint_what(*name) + " has no <" + which + " link=...>");
+        const std::string* link = e->attribute("link");
+        if (!link) throw InputError(pos(e), joint_what(*name) + ": <" + which + "> without a link attribute");
+        if (!links_.count(*link))
+            throw InputError(pos(e), joint_what(*name) + ": " + which + " link '" + printable(*link) + "' is not a link of this robot");
+        return *link;
+    }
+
+    // Unknown links, two parents, several roots, cycles: checked here for their lines.
+    void check_structure() {
+        for (const std::string& j : joint_order_) {
+            const XmlElement& e = *joints_[j].xml;
+            std::string parent = link_attribute(e, "parent"), child = link_attribute(e, "child");
+            if (parent == child) throw InputError(pos(e.child("child")), joint_what(j) + " joins link '" + printable(child) + "' to itself");
+            LinkInfo& c = links_[child];
+            if (!c.parent_joint.empty())
+                throw InputError(pos(e.child("child")), link_what(child) + " has two parent joints: '" + printable(c.parent_joint) +
+                                                            "' (line " + std::to_string(joints_[c.parent_joint].xml->line) +
+                                                            ") and '" + printable(j) + "'; a URDF robot is a tree");
+            c.parent_joint = j;
+            links_[parent].child_joints.push_back(j);
+        }
+        std::vector<std::string> roots;
+        for (const std::string& l : link_order_)
+            if (links_[l].parent_joint.empty()) roots.push_back(l);
+        if (roots.size() > 1)
+            throw InputError(pos(links_[roots[1]].xml), "two root links, '" + printable(roots[0]) + "' (line " +
+                                                            std::to_string(links_[roots[0]].xml->line) + ") and '" +
+                                                            printable(roots[1]) + "': no joint has '" + printable(roots[1]) +
+                                                            "' as its child, and a URDF robot is one tree");
+        // Every link has at most one parent; a link not reachable from the root is on a cycle.
+        std::set<std::string> reached;
+        if (!roots.empty()) {
+            std::vector<std::string> todo = {roots[0]};
+            while (!todo.empty()) {
+                std::string l = todo.back();
+                todo.pop_back();
+                reached.insert(l);
+                for (const std::string& j : links_[l].child_joints) todo.push_back(link_attribute(*joints_[j].xml, "child"));
+            }
+        }
+        for (const std::string& l : link_order_) {
+            if (reached.count(l)) continue;
+            std::vector<std::string> cycle;  // joints, following parents until one repeats
+            std::set<std::string> seen;
+            std::string at = l;
+            while (!seen.count(at)) {
+                seen.insert(at);
+                const std::string& j = links_[at].parent_joint;
+                cycle.push_back(j);
+                at = link_attribute(*joints_[j].xml, "parent");
+            }
+            std::string names;
+            for (const auto& j : cycle) names += (names.empty() ? "'" : ", '") + printable(j) + "'";
+            throw InputError(pos(joints_[cycle.front()].xml), "the joints " + names + " form a cycle; a URDF robot is a tree");
+        }
+        root_ = roots.front();
+    }
+
+    void parse_with_urdfdom() {
+        MessageCollector messages;
+        try {
+            model_ = urdf::parseURDF(text_);
+        } catch (const std::exception& e) {
+            messages.errors.push_back(e.what());
+            model_.reset();
+        }
+        for (const auto& w : messages.warnings) warn(nullptr, "urdfdom: " + printable(w));
+        // urdfdom logs some errors (a number it cannot read) and still returns a model.
+        if (model_ && messages.errors.empty()) return;
+        std::string what;
+        for (const std::string& e : messages.errors) what += (what.empty() ? "" : "; ") + e;
+        if (what.empty()) what = "could not read the robot";
+        // urdfdom names the element in brackets ("Joint [j1] ..."): find its line.
+        const XmlElement* where = nullptr;
+        for (std::size_t open = what.find('['); open != std::string::npos && !where; open = what.find('[', open + 1)) {
+            std::size_t close = what.find(']', open);
+            if (close == std::string::npos) break;
+            std::string name = what.substr(open + 1, close - open - 1);
+            if (joints_.count(name)) where = joints_[name].xml;
+            else if (links_.count(name)) where = links_[name].xml;
+        }
+        throw InputError(pos(where), "urdfdom: " + printable(what));
+    }
+
+    void check_joints() {
+        for (const std::string& j : joint_order_) {
+            JointInfo& info = joints_[j];
+            info.joint = model_->getJoint(j);
+            if (!info.joint) throw InputError(pos(info.xml), "urdfdom did not read " + joint_what(j));
+            const XmlElement& e = *info.xml;
+            switch (info.joint->type) {
+                case urdf::Joint::REVOLUTE:
+                case urdf::Joint::CONTINUOUS:
+                case urdf::Joint::PRISMATIC:
+                    info.moving = true;
+                    break;
+                case urdf::Joint::FIXED:
+                    break;
+                case urdf::Joint::FLOATING:
+                    throw InputError(pos(e), joint_what(j) + " is floating: a floating base (6 coordinates) is not supported; "
+                                                              "the root link is always welded to the world");
+                case urdf::Joint::PLANAR:
+                    throw InputError(pos(e), joint_what(j) + " is planar: planar joints are not supported (revolute, continuous, "
+                                                              "prismatic and fixed are)");
+                default:
+                    throw InputError(pos(e), joint_what(j) + " has an unknown type");
+            }
+            if (const XmlElement* m = e.child("mimic"))
+                throw InputError(pos(m), joint_what(j) + " mimics another joint: <mimic> is not supported (it would be a "
+                                                        "constraint between coordinates)");
+            if (info.moving) {
+                const urdf::Vector3& a = info.joint->axis;
+                if (!(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z)) || (a.x == 0 && a.y == 0 && a.z == 0))
+                    throw InputError(pos(e.child("axis") ? e.child("axis") : &e), joint_what(j) + " has a zero axis");
+            }
+            const urdf::Pose& o = info.joint->parent_to_joint_origin_transform;
+            for (double v : {o.position.x, o.position.y, o.position.z, o.rotation.x, o.rotation.y, o.rotation.z, o.rotation.w})
+                if (!std::isfinite(v)) throw InputError(pos(e.child("origin")), joint_what(j) + " origin is not finite");
+            // <dynamics damping> is viscous damping as it is; friction is URDF's hard ±f, which
+            // the model smooths (say so once).
+            if (const auto& d = info.joint->dynamics; d && d->friction != 0 && info.moving)
+                warn(e.child("dynamics"), joint_what(j) + ": friction " + number(d->friction) + " becomes Coulomb friction smoothed over " +
+                                              number(urdf_coulomb_smoothing) + (info.joint->type == urdf::Joint::PRISMATIC ? " m/s" : " rad/s") +
+                                              " (parameter eps_" + urdf_identifier(j, "j") + " of the model; URDF's is a hard step)");
+        }
+        std::size_t moving = 0;
+        for (const auto& [name, info] : joints_) moving += info.moving;
+        if (moving == 0) throw InputError(pos(xml_), "the robot has no moving joint (revolute, continuous or prismatic): nothing moves");
+    }
+
+    void check_links() {
+        for (const std::string& l : link_order_) {
+            LinkInfo& info = links_[l];
+            info.link = model_->getLink(l);
+            if (!info.link) throw InputError(pos(info.xml), "urdfdom did not read " + link_what(l));
+            const urdf::InertialSharedPtr& in = info.link->inertial;
+            if (!in) continue;
+            const XmlElement* ix = info.xml->child("inertial");
+            const XmlElement* mass_xml = ix ? ix->child("mass") : nullptr;
+            const XmlElement* inertia_xml = ix ? ix->child("inertia") : nullptr;
+            if (!std::isfinite(in->mass) || in->mass < 0)
+                throw InputError(pos(mass_xml ? mass_xml : ix), link_what(l) + " has mass " + number(in->mass) + ": a mass must not be negative");
+            Eigen::Matrix3d I = urdf_inertia(*in);
+            if (!I.allFinite()) throw InputError(pos(inertia_xml ? inertia_xml : ix), link_what(l) + " inertia is not finite");
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+            Eigen::Vector3d k = eig.eigenvalues();  // ascending
+            double scale = std::max(1e-300, k.cwiseAbs().maxCoeff());
+            // The model reader's tolerances, so that whatever passes here passes there too.
+            if (k(0) < -1e-12 * scale)
+                throw InputError(pos(inertia_xml), link_what(l) + " inertia is not positive semi-definite (principal moments " +
+                                                       number(k(0)) + ", " + number(k(1)) + ", " + number(k(2)) + ")");
+            if (k(0) + k(1) < k(2) * (1 - 1e-9))
+                throw InputError(pos(inertia_xml), link_what(l) + " inertia breaks the triangle inequality (principal moments " +
+                                                       number(k(0)) + ", " + number(k(1)) + ", " + number(k(2)) + "): no rigid body has it");
+            if (in->mass == 0 && k(2) > 0)
+                throw InputError(pos(mass_xml ? mass_xml : ix), link_what(l) + " has mass 0 but a nonzero inertia: give it its mass, "
+                                                                                "or drop <inertial> for a massless link");
+            for (double v : {in->origin.position.x, in->origin.position.y, in->origin.position.z})
+                if (!std::isfinite(v)) throw InputError(pos(ix), link_what(l) + " inertial origin is not finite");
+        }
+        // A moving joint must move some mass, or M has a zero row.
+        std::function<double(const std::string&)> subtree_mass = [&](const std::string& l) {
+            const LinkInfo& info = links_[l];
+            double m = info.link->inertial ? info.link->inertial->mass : 0;
+            for (const std::string& j : info.child_joints) m += subtree_mass(info_child(j));
+            return m;
+        };
+        for (const std::string& j : joint_order_) {
+            const JointInfo& info = joints_[j];
+            if (info.moving && !(subtree_mass(info_child(j)) > 0))
+                throw InputError(pos(info.xml), joint_what(j) + " moves no mass (link '" + printable(info_child(j)) +
+                                                    "' and the links beyond it have no <inertial>): the mass matrix would be singular");
+        }
+    }
+
+    std::string info_child(const std::string& joint) const { return joints_.at(joint).joint->child_link_name; }
+
+    static Eigen::Matrix3d urdf_inertia(const urdf::Inertial& in) {
+        Eigen::Matrix3d I;
+        I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+        return I;
+    }
+
+    // Names: identifiers, kept apart from each other and from the names a model implies.
+    void claim(const std::string& name, const std::string& what, const XmlElement* where) {
+        auto [it, fresh] = claimed_.emplace(name, what);
+        if (!fresh)
+            throw InputError(pos(where), what + " and " + it->second + " both become the name '" + name +
+                                             "' in the model file; rename one of them in the URDF");
+    }
+
+    void assign_names() {
+        std::string robot = model_->getName();
+        if (!name_override_.empty()) {
+            if (!is_cpp_identifier(name_override_))
+                throw OptionError("--name", "'" + name_override_ + "' is not a C++ identifier");
+            result_.model_name = name_override_;
+        } else {
+            std::string stem = std::filesystem::path(file_).stem().string();
+            result_.model_name = urdf_identifier(robot.empty() ? stem : robot, "robot_");
+            if (result_.model_name.empty()) result_.model_name = "robot";
+        }
+        result_.names.push_back({"robot", robot, result_.model_name});
+        claim("world", "the world frame (the root link '" + printable(root_) + "')", links_[root_].xml);
+        claim("g", "the gravity parameter g", nullptr);
+        for (const std::string& j : joint_order_) {
+            JointInfo& info = joints_[j];
+            info.id = urdf_identifier(j, "j");
+            if (info.id.empty()) throw InputError(pos(info.xml), joint_what(j) + " has no letter or digit to make an identifier of");
+            if (!info.moving) continue;
+            std::string what = joint_what(j);
+            claim(info.id, what + " (coordinate " + info.id + ")", info.xml);
+            claim("d" + info.id, what + " (velocity d" + info.id + ")", info.xml);
+            claim("dd" + info.id, what + " (acceleration dd" + info.id + ")", info.xml);
+            claim("tau_" + info.id, what + " (input tau_" + info.id + ")", info.xml);
+            result_.names.push_back({"joint", j, info.id});
+            result_.name_mapping.emplace_back(j, info.id);
+            ++result_.coordinates;
+        }
+        for (const std::string& l : link_order_) {
+            if (l == root_) continue;
+            LinkInfo& info = links_[l];
+            info.id = urdf_identifier(l, "link_");
+            if (info.id.empty()) throw InputError(pos(info.xml), link_what(l) + " has no letter or digit to make an identifier of");
+            // A link may share its name with a joint (URDF keeps them apart): the body yields.
+            if (claimed_.count(info.id) && claimed_[info.id].rfind("joint ", 0) == 0) info.id += "_link";
+            claim(info.id, link_what(l) + " (body " + info.id + ")", info.xml);
+            result_.names.push_back({"link", l, info.id});
+            result_.name_mapping.emplace_back(l, info.id);
+        }
+        links_[root_].id = "world";
+        result_.names.push_back({"link", root_, "world"});
+    }
+
+    /// The expression for a number of `unit`: a literal 0, or a parameter (signed offsets
+    /// as "-name": a parameter in m or kg must be positive).
+    std::string value(double v, const std::string& name, const std::string& unit, const std::string& description,
+                      const XmlElement* where) {
+        if (v == 0) return "\"0\"";
+        bool negate = v < 0 && (unit == "m" || unit == "kg");
+        claim(name, "the parameter " + name + " (" + description + ")", where);
+        params_.back().second.push_back({name, negate ? -v : v, unit,
+                                         description + (negate ? " (URDF " + number(v) + ", written -" + name + ")" : ""),
+                                         where ? where->line : 0});
+        ++result_.parameters;
+        return negate ? "\"-" + name + "\"" : "\"" + name + "\"";
+    }
+
+    static std::string axis_component(double v) {
+        if (v == 0) return "\"0\"";
+        if (v == 1) return "\"1\"";
+        if (v == -1) return "\"-1\"";
+        return number(v);  // a TOML float: the exact double, which the reader takes as it is
+    }
+
+    void emit_body(const std::string& l, SourcedText& b) {
+        const LinkInfo& info = links_[l];
+        const JointInfo& joint = joints_[info.parent_joint];
+        const urdf::Joint& J = *joint.joint;
+        const std::string& jid = joint.id;
+        const std::string jname = "joint " + printable(J.name);
+        static const char* types[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
+        const int link_line = info.xml->line, joint_line = joint.xml->line;
+        b.at(link_line) << "\n# link " << printable(l) << " (line " << info.xml->line << "), child of joint " << printable(J.name) << " ("
+          << types[J.type] << ", line " << joint.xml->line << ")\n";
+        b.at(link_line) << "[[bodies]]\nname = " << quoted(info.id) << "\n";
+        b.at(joint_line) << "parent = " << quoted(links_[J.parent_link_name].id) << "\n";
+
+        params_.push_back({"# " + jname + " (" + types[J.type] + "), line " + std::to_string(joint.xml->line), {}});
+        b.at(joint_line) << "joint = { type = \"" << (J.type == urdf::Joint::FIXED ? "fixed" : J.type == urdf::Joint::PRISMATIC ? "prismatic" : "revolute")
+          << "\"";
+        if (joint.moving) {
+            double n = std::sqrt(J.axis.x * J.axis.x + J.axis.y * J.axis.y + J.axis.z * J.axis.z);
+            std::array<double, 3> a = {J.axis.x / n, J.axis.y / n, J.axis.z / n};
+            // Normalizing (0, 0, 2) must give exactly (0, 0, 1): it does, x/|x| is exact for one nonzero.
+            b.at(joint_line) << ", axis = [" << axis_component(a[0]) << ", " << axis_component(a[1]) << ", " << axis_component(a[2])
+              << "], coordinate = " << quoted(jid);
+            if (J.limits) {
+                const urdf::JointLimits& L = *J.limits;
+                b.at(joint_line) << ", limit = { ";
+                if (J.type != urdf::Joint::CONTINUOUS) b.at(joint_line) << "lower = " << number(L.lower) << ", upper = " << number(L.upper) << ", ";
+                b.at(joint_line) << "velocity = " << number(L.velocity) << ", effort = " << number(L.effort) << " }";
+            }
+        }
+        b.at(joint_line) << " }\n";
+        if (joint.moving && J.safety)
+            b.at(joint_line) << "# safety_controller (data, not dynamics): soft_lower_limit " << number(J.safety->soft_lower_limit)
+              << ", soft_upper_limit " << number(J.safety->soft_upper_limit) << ", k_position " << number(J.safety->k_position)
+              << ", k_velocity " << number(J.safety->k_velocity) << "\n";
+        if (joint.moving && J.dynamics && (J.dynamics->damping != 0 || J.dynamics->friction != 0)) {
+            // <dynamics damping friction>: the coordinate's viscous damping and smoothed Coulomb friction.
+            const bool prismatic = J.type == urdf::Joint::PRISMATIC;
+            const XmlElement* dx = joint.xml->child("dynamics");
+            std::string keys;
+            if (J.dynamics->damping != 0)
+                keys += ", damping = " + value(J.dynamics->damping, "b_" + jid, prismatic ? "N*s/m" : "N*m*s/rad",
+                                               jname + " viscous damping (<dynamics damping>)", dx);
+            if (J.dynamics->friction != 0) {
+                keys += ", coulomb = " + value(J.dynamics->friction, "fc_" + jid, prismatic ? "N" : "N*m",
+                                               jname + " Coulomb friction (<dynamics friction>)", dx);
+                keys += ", coulomb_smoothing = " + value(urdf_coulomb_smoothing, "eps_" + jid, prismatic ? "m/s" : "rad/s",
+                                                         jname + " velocity over which its friction changes sign (not in URDF: assumed)", dx);
+            }
+            dissipation_keys_[jid] = keys;
+        }
+
+        const urdf::Pose& o = J.parent_to_joint_origin_transform;
+        std::array<double, 3> rpy = origin_rpy(joint.xml->child("origin"), o.rotation);
+        const XmlElement* ox = joint.xml->child("origin");
+        std::array<std::string, 3> xyz = {value(o.position.x, "x_" + jid, "m", jname + " origin x", ox),
+                                          value(o.position.y, "y_" + jid, "m", jname + " origin y", ox),
+                                          value(o.position.z, "z_" + jid, "m", jname + " origin z", ox)};
+        std::array<std::string, 3> angles = {value(rpy[0], "roll_" + jid, "rad", jname + " origin roll (about x)", ox),
+                                             value(rpy[1], "pitch_" + jid, "rad", jname + " origin pitch (about y)", ox),
+                                             value(rpy[2], "yaw_" + jid, "rad", jname + " origin yaw (about z)", ox)};
+        if (xyz != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""} || angles != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""})
+            b.at(ox ? ox->line : joint_line) << "origin = { xyz = [" << xyz[0] << ", " << xyz[1] << ", " << xyz[2] << "], rpy = [" << angles[0] << ", " << angles[1]
+              << ", " << angles[2] << "] }\n";
+
+        const urdf::InertialSharedPtr& in = info.link->inertial;
+        if (in && in->mass > 0) {
+            const std::string id = info.id, lname = "link " + printable(l);
+            params_.push_back({"# " + lname + ", line " + std::to_string(info.xml->line), {}});
+            const XmlElement* ix = info.xml->child("inertial");
+            const int inertial_line = ix ? ix->line : link_line;
+            b.at(inertial_line) << "mass = " << value(in->mass, "m_" + id, "kg", lname + " mass", ix) << "\n";
+            std::array<std::string, 3> com = {value(in->origin.position.x, "cx_" + id, "m", lname + " centre of mass x", ix),
+                                              value(in->origin.position.y, "cy_" + id, "m", lname + " centre of mass y", ix),
+                                              value(in->origin.position.z, "cz_" + id, "m", lname + " centre of mass z", ix)};
+            if (com != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""})
+                b.at(inertial_line) << "com = [" << com[0] << ", " << com[1] << ", " << com[2] << "]\n";
+            Eigen::Matrix3d I = urdf_inertia(*in);
+            const urdf::Rotation& r = in->origin.rotation;
+            bool rotated = !(r.x == 0 && r.y == 0 && r.z == 0);
+            if (rotated) {
+                // URDF gives the tensor in the <inertial><origin> frame; the model file wants link axes.
+                Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+                I = R * I * R.transpose();
+                I = (0.5 * (I + I.transpose())).eval();
+                b.at(inertial_line) << "# inertia rotated into the link frame from the <inertial><origin rpy> frame\n";
+            }
+            const std::string what = lname + " inertia " + (rotated ? "(rotated into link axes) " : "") + "about the centre of mass, ";
+            static const char* axes = "xyz";
+            std::array<std::array<std::string, 3>, 3> e;
+            for (int i = 0; i < 3; ++i)
+                for (int k = i; k < 3; ++k) {
+                    std::string n = std::string("I") + axes[i] + axes[k];
+                    e[i][k] = e[k][i] = value(I(i, k), n + "_" + id, "kg*m^2", what + n, ix);
+                }
+            if (e[0][0] != "\"0\"" || e[1][1] != "\"0\"" || e[2][2] != "\"0\"") {
+                b.at(inertial_line) << "inertia = [";
+                for (int i = 0; i < 3; ++i) b.at(inertial_line) << (i ? ", " : "") << "[" << e[i][0] << ", " << e[i][1] << ", " << e[i][2] << "]";
+                b.at(inertial_line) << "]\n";
+            }
+        } else {
+            b.at(link_line) << "# massless: the URDF link " << (in ? "has mass 0" : "has no <inertial>") << "\n";
+        }
+        ++result_.bodies;
+    }
+
+    /// The rpy as the file writes it (urdfdom keeps only a quaternion, whose rpy is not
+    /// the written number); checked against urdfdom's quaternion.
+    std::array<double, 3> origin_rpy(const XmlElement* origin, const urdf::Rotation& q) const {
+        std::array<double, 3> rpy{0, 0, 0};
+        const std::string* text = origin ? origin->attribute("rpy") : nullptr;
+        if (text && parse_triple(*text, rpy)) {
+            urdf::Rotation check;
+            check.setFromRPY(rpy[0], rpy[1], rpy[2]);
+            if (check.x == q.x && check.y == q.y && check.z == q.z && check.w == q.w) return rpy;
+        } else if (q.x == 0 && q.y == 0 && q.z == 0) {
+            return {0, 0, 0};
+        }
+        q.getRPY(rpy[0], rpy[1], rpy[2]);  // only if the text and urdfdom disagree
+        return rpy;
+    }
+
+    void emit() {
+        SourcedText bodies;
+        // Parents before children, siblings in document order.
+        std::vector<std::string> order;
+        std::function<void(const std::string&)> visit = [&](const std::string& l) {
+            if (l != root_) order.push_back(l);
+            for (const std::string& j : links_[l].child_joints) visit(info_child(j));
+        };
+        visit(root_);
+        for (const std::string& l : order) emit_body(l, bodies);
+
+        const std::string file_name = printable(std::filesystem::path(file_).filename().string());
+        SourcedText text;
+        std::ostringstream& out = text.at(0);
+        out << "# Imported from the URDF file " << quoted(file_name) << " by derive import.\n"
+            << "# Frames are URDF's: a body's frame is its parent's, moved by the joint origin (translation\n"
+            << "# xyz, then rotation Rz(yaw) Ry(pitch) Rx(roll)) and then by the joint's motion. The root\n"
+            << "# link '" << printable(root_) << "' is the world frame (welded; gravity along its -z). Every\n"
+            << "# number is a parameter with its unit, except zeros and the joint axes (normalized).\n"
+            << "# Inertias are about the centre of mass in link axes; where <inertial><origin rpy> is not\n"
+            << "# zero the URDF tensor was rotated into the link frame, so the I.. parameters are the\n"
+            << "# rotated entries.\n#\n# Names (URDF -> model file):\n";
+        for (const UrdfName& n : result_.names) {
+            if (n.kind == "robot") out << "#   robot " << printable(n.from) << " -> model " << n.to << "\n";
+            else if (n.kind == "joint") out << "#   joint " << printable(n.from) << " -> coordinate " << n.to << ", input tau_" << n.to << "\n";
+            else out << "#   link " << printable(n.from) << " -> " << (n.to == "world" ? "the world frame" : "body " + n.to) << "\n";
+        }
+        if (const auto& in = links_[root_].link->inertial; in && in->mass > 0)
+            out << "# The root link's inertial (mass " << number(in->mass) << ") is welded to the world: it never moves.\n";
+        text.at(xml_.line) << "\nname = " << quoted(result_.model_name) << "\n";
+        std::string mapping;
+        for (const UrdfName& n : result_.names)
+            if (n.kind == "joint") mapping += (mapping.empty() ? "" : ", ") + (n.from == n.to ? n.to : printable(n.from) + " -> " + n.to);
+        text.at(xml_.line) << "description = "
+            << quoted("Imported from the URDF robot " + (model_->getName().empty() ? "(unnamed)" : "'" + printable(model_->getName()) + "'") + " (" + file_name +
+                      "); coordinates from its joints: " + mapping)
+            << "\n";
+        text.at(xml_.line) << "coordinates = [\n";
+        for (const std::string& j : joint_order_) {
+            const JointInfo& info = joints_[j];
+            if (!info.moving) continue;
+            bool prismatic = info.joint->type == urdf::Joint::PRISMATIC;
+            text.at(info.xml->line) << "    { name = " << quoted(info.id) << ", unit = \"" << (prismatic ? "m" : "rad") << "\", description = "
+                << quoted("URDF joint " + printable(j) + " (" + (prismatic ? "prismatic" : info.joint->type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute") + ")")
+                << dissipation_keys_[info.id] << " },\n";
+        }
+        text.at(0) << "]\ngravity = [\"0\", \"0\", \"-g\"]\n\n[parameters]\n";
+        text.at(0) << "g = { value = 9.81, unit = \"m/s^2\", description = \"gravitational acceleration along -z of the world (URDF states none)\" }\n";
+        for (const auto& [comment, list] : params_) {
+            if (list.empty()) continue;
+            text.at(list.front().line) << comment << "\n";
+            for (const Param& p : list)
+                text.at(p.line) << p.name << " = { value = " << number(p.value) << ", unit = " << quoted(p.unit) << ", description = " << quoted(p.description)
+                    << " }\n";
+        }
+        for (const std::string& j : joint_order_) {
+            const JointInfo& info = joints_[j];
+            if (!info.moving) continue;
+            bool prismatic = info.joint->type == urdf::Joint::PRISMATIC;
+            text.at(info.xml->line) << "\n[[inputs]]\nname = " << quoted("tau_" + info.id) << "\ncoordinate = " << quoted(info.id) << "\nunit = \""
+                << (prismatic ? "N" : "N*m") << "\"\ndescription = " << quoted(std::string("generalized ") + (prismatic ? "force" : "torque") + " of URDF joint " + printable(j)) << "\n";
+        }
+        text.append(bodies);
+        result_.model_toml = text.text();
+        result_.source_lines = text.lines();
+    }
+
+    const std::string& text_;
+    std::string file_, name_override_;
+    XmlElement xml_;
+    std::map<std::string, LinkInfo> links_;
+    std::map<std::string, JointInfo> joints_;
+    std::vector<std::string> link_order_, joint_order_;
+    std::string root_;
+    urdf::ModelInterfaceSharedPtr model_;
+    std::map<std::string, std::string> claimed_;
+    std::vector<std::pair<std::string, std::vector<Param>>> params_;  // grouped by joint or link, in body order
+    std::map<std::string, std::string> dissipation_keys_;  // by coordinate: ", damping = ..., coulomb = ..." from <dynamics>
+    UrdfImport result_;
+};
+
+}  // namespace
+
+bool is_urdf_path(const std::string& path) {
+    if (path.size() < 5) return false;
+    std::string ext = path.substr(path.size() - 5);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".urdf";
+}
+
+std::string urdf_identifier(const std::string& name, const std::string& prefix) {
+    std::string id;
+    for (unsigned char c : name) {
+        if (std::isalnum(c) || c == '_') id += static_cast<char>(c);
+        else if (!id.empty() && id.back() != '_') id += '_';
+    }
+    // "__" is reserved to the compiler: runs of _ become one.
+    for (std::size_t i; (i = id.find("__")) != std::string::npos;) id.erase(i, 1);
+    while (!id.empty() && id.back() == '_') id.pop_back();
+    while (!id.empty() && id.front() == '_') id.erase(id.begin());
+    if (id.empty()) return id;
+    if (std::isdigit(static_cast<unsigned char>(id[0]))) id = prefix + id;
+    // Room for the longest prefix a parameter adds ("pitch_") within the 64 a name may have.
+    if (id.size() > 56) id.resize(56);
+    if (!is_cpp_identifier(id)) id += "_";
+    return id;
+}
+
+UrdfImport import_urdf_text(const std::string& text, const std::string& display_path, const std::string& name) {
+    return Importer(text, display_path, name).run();
+}
+
+UrdfImport import_urdf_file(const std::string& path, const std::string& name) {
+    return import_urdf_text(read_input_file(path, max_urdf_file_bytes), path, name);
+}
+
+}  // namespace derive

@@ -1,0 +1,43 @@
+# The derive command as users run it: every subcommand and option, exit statuses, bad models
+# (each file in data/bad_models states its message on line 1), the checked-in files' freshness,
+# header text, limits, URDF import round trips, and C output.
+derive_add_test(cli/test_cli)
+derive_add_test(cli/test_bad_models)
+derive_add_test(cli/test_generated_files)
+derive_add_test(cli/test_header_text)
+derive_add_test(cli/test_limits)
+derive_add_test(cli/test_urdf_roundtrip)
+
+# C99 output: every model of derive/models and test models of each kind (world form, tree form
+# unrolled and as loops along a chain and a tree, a URDF), compiled under strict ISO C flags
+# and compared function by function with the C++ header of the same model.
+enable_language(C)
+set(derive_c_models
+  ${PROJECT_SOURCE_DIR}/derive/models/furuta_paper.toml
+  ${PROJECT_SOURCE_DIR}/derive/models/furuta_full.toml
+  ${PROJECT_SOURCE_DIR}/derive/models/furuta_tree.toml
+  ${PROJECT_SOURCE_DIR}/derive/models/rotary_double_pendulum.toml
+  ${PROJECT_SOURCE_DIR}/derive/models/furuta_rig.toml   # damping and a DC motor's input map
+  ${DERIVE_TEST_DATA}/damped_pendulum.toml              # smoothed Coulomb friction (sqrt, pow)
+  ${DERIVE_TEST_DATA}/chain_planar_9_driven.toml        # loop form with input maps and dissipation
+  ${DERIVE_TEST_DATA}/slider.toml                       # one coordinate; energies miss arguments
+  ${DERIVE_TEST_DATA}/cart_double_pendulum.toml         # world form, nq = 3
+  ${DERIVE_TEST_DATA}/cart_double_pendulum_tree.toml    # tree with a prismatic joint: recursive
+  ${DERIVE_TEST_DATA}/chain_spatial_12.toml             # recursive, loop form (nq > 8)
+  ${DERIVE_TEST_DATA}/tree_branched_9.toml              # loop form along a branched tree
+  ${DERIVE_TEST_DATA}/urdf/features.urdf)               # a URDF (as urdf_features: glibc has a features.h)
+set(derive_c_flags -std=c99 -Wall -Wextra -Werror -pedantic)
+
+derive_add_test(cli/test_c_emitter)
+set(derive_c_dir ${CMAKE_CURRENT_BINARY_DIR}/derive_generated/test_c_emitter)
+set(derive_c_sources)
+foreach(model IN LISTS derive_c_models)
+  get_filename_component(stem ${model} NAME_WE)
+  if(stem STREQUAL "features")
+    set(stem urdf_features)
+  endif()
+  derive_generate(TARGET test_c_emitter MODEL ${model} NAMESPACE ${stem})     # <stem>.hpp
+  derive_generate(TARGET test_c_emitter MODEL ${model} NAMESPACE ${stem} C)   # <stem>.h, <stem>.c
+  list(APPEND derive_c_sources ${derive_c_dir}/${stem}.c)
+endforeach()
+set_source_files_properties(${derive_c_sources} PROPERTIES COMPILE_OPTIONS "${derive_c_flags}")

@@ -1,0 +1,80 @@
+# Reports people can read (cmake -P): the LaTeX report compiled by pdflatex, and the HTML
+# pages rendered by headless Chromium.
+#   -DSTEP=latex  DERIVE, SOURCE_DIR, WORK_DIR, PDFLATEX
+#   -DSTEP=html   DERIVE, SOURCE_DIR, WORK_DIR, CHROMIUM, PYTHON
+cmake_minimum_required(VERSION 3.25)
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err WORKING_DIRECTORY "${WORK_DIR}")
+  if(NOT status EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "failed (${status}): ${command}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(model "${SOURCE_DIR}/derive/models/furuta_paper.toml")
+set(paper "${SOURCE_DIR}/derive/papers/furuta_paper_equations.toml")
+
+if(STEP STREQUAL "latex")
+  # The paper's model with its citations, and a model with LaTeX's specials in every text field.
+  run("${DERIVE}" equations "${model}" --paper "${paper}" --format latex -o furuta_paper.tex)
+  run("${DERIVE}" equations "${SOURCE_DIR}/tests/packaging/test_packaging_report_model.toml" --format latex -o specials.tex)
+  foreach(doc furuta_paper specials)
+    run("${PDFLATEX}" -interaction=nonstopmode -halt-on-error -no-shell-escape ${doc}.tex)
+    file(READ "${WORK_DIR}/${doc}.log" log)
+    if(NOT EXISTS "${WORK_DIR}/${doc}.pdf" OR log MATCHES "Missing character|Undefined control sequence|LaTeX Error")
+      message(FATAL_ERROR "pdflatex did not compile ${doc}.tex cleanly:\n${log}")
+    endif()
+  endforeach()
+  file(READ "${WORK_DIR}/specials.tex" tex)
+  foreach(expected [[cart\_pole\_v2]] [[Cart \& pole \#2: 100\% of \{the\} text\_mode]] [[\mathrm{kg}\,\mathrm{m}^{2}]]
+                   [[\mathrm{m}/\mathrm{s}^{2}]] [[p_{\mathrm{pole\_body}}]])
+    string(FIND "${tex}" "${expected}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "specials.tex lacks ${expected}")
+    endif()
+  endforeach()
+  message("pdflatex compiled furuta_paper.pdf and specials.pdf")
+elseif(STEP STREQUAL "html")
+  run("${DERIVE}" equations "${model}" --paper "${paper}" --format html -o equations.html)
+  execute_process(COMMAND "${DERIVE}" check --html check.html "${model}" "${paper}" WORKING_DIRECTORY "${WORK_DIR}"
+                  RESULT_VARIABLE status OUTPUT_QUIET)
+  if(NOT status EQUAL 1)  # the paper differs in three equations: exit status 1
+    message(FATAL_ERROR "derive check --html exited ${status}, expected 1")
+  endif()
+  # Chromium as root in a container: no sandbox, no GPU, nothing from the network, a fresh profile.
+  set(chromium_flags --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
+      --disable-component-update --disable-sync --disable-extensions --hide-scrollbars)
+  foreach(page equations check)
+    file(READ "${WORK_DIR}/${page}.html" html)
+    if(html MATCHES "<script|https?://|<link")
+      message(FATAL_ERROR "${page}.html is not self-contained (script, link or URL)")
+    endif()
+    run("${CHROMIUM}" ${chromium_flags} "--user-data-dir=${WORK_DIR}/profile-${page}-shot" --window-size=1280,2400
+        "--screenshot=${WORK_DIR}/${page}.png" "file://${WORK_DIR}/${page}.html")
+    run("${CHROMIUM}" ${chromium_flags} "--user-data-dir=${WORK_DIR}/profile-${page}-dom" --dump-dom "file://${WORK_DIR}/${page}.html")
+    file(WRITE "${WORK_DIR}/${page}.dom.html" "${last_output}")
+    run("${PYTHON}" "${SOURCE_DIR}/tests/packaging/test_packaging_png.py" "${WORK_DIR}/${page}.png")
+    message("${page}: ${last_output}")
+  endforeach()
+  file(READ "${WORK_DIR}/check.dom.html" dom)
+  foreach(expected [[<table id="status-table">]] [[<table id="structural-checks">]] "<math display=\"block\">"
+                   [[class="only-paper"]] [[class="only-derived"]] [[<td class="differs">differs</td>]])
+    string(FIND "${dom}" "${expected}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "the rendered check page lacks ${expected}")
+    endif()
+  endforeach()
+  file(READ "${WORK_DIR}/equations.dom.html" dom)
+  foreach(expected [[<table id="parameters">]] "<math display=\"block\">" "<mfrac>")
+    string(FIND "${dom}" "${expected}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "the rendered equations page lacks ${expected}")
+    endif()
+  endforeach()
+else()
+  message(FATAL_ERROR "unknown STEP '${STEP}'")
+endif()
