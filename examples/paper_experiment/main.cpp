@@ -6,7 +6,7 @@
 // dtheta1]. Initial state: at rest, pendulum upright (theta0 = theta1 = 0, Fig. 5a), or
 // hanging (theta1 = pi) with --initial hanging. Input: tau = 0 until t = 0.2 s, then 0.5 N·m
 // (a step; the integrator restarts there and never steps across it). Horizon 5 s.
-// Solver: arkode-erk (Dormand-Prince) by default (see README); dp5 is the same method from the
+// Solver: arkode-erk (Dormand-Prince) by default (see docs/runtime.md, "Which solver"); dp5 is the same method from the
 // header-only dopri5.hpp, without SUNDIALS; tolerances rtol 1e-6, atol 1e-9 by default; rk4
 // uses a fixed step (--step, 1e-4 s).
 //

@@ -154,7 +154,7 @@ TEST_CASE("still balanced with the plant's m1, friction and motor constants off 
 TEST_CASE("all three groups off at once: 24 of the 27 combinations of 0.8, 1, 1.2 balance") {
     // The three that do not: a pendulum 20 % heavier with a motor 20 % weaker (any friction):
     // the voltage is saturated throughout the swing-up and the swing stalls ~0.65 rad short of
-    // upright within 10 s; a limit of ±10 V, stated in the README, not hidden.
+    // upright within 10 s; a limit of ±10 V, stated in docs/runtime.md ("Control"), not hidden.
     auto model = make_rig();
     int balanced = 0;
     for (double m : {0.8, 1.0, 1.2})

@@ -83,7 +83,7 @@ TEST_CASE("all solvers agree with the reference on the paper experiment") {
         INFO(solver_name(s), ": error ", e, " over the first second");
         // Before the arm spins up, the global error stays within a few thousand times the
         // tolerance (measured: 2e-6 to 4e-5); after, errors are amplified by the pendulum's
-        // fast oscillation (see the next test and the README).
+        // fast oscillation (see the next test and docs/runtime.md, "Which solver").
         CHECK(e < 1e-4);
         CHECK(r.trajectory.t.size() == 501);
     }
