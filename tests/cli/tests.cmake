@@ -7,9 +7,8 @@ derive_add_test(cli/test_generated_files)
 derive_add_test(cli/test_header_text)
 derive_add_test(cli/test_limits)
 derive_add_test(cli/test_urdf_roundtrip)
-# The files and outputs README.md and docs/ show, against the program (the paper-file example in data/papers/).
-derive_add_test(cli/test_documented_examples)
-# The files and outputs README.md and docs/ show, against the program (the paper-file example in data/papers/).
+# The files and outputs README.md and docs/ show, against the program (the paper-file example
+# in data/papers/).
 derive_add_test(cli/test_documented_examples)
 
 # C99 output: every model of derive/models and test models of each kind (world form, tree form
