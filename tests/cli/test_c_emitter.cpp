@@ -12,7 +12,7 @@
 
 #include "test_support.hpp"
 
-// C++ headers and C headers of the models (tests/c_emitter_tests.cmake generates both).
+// C++ headers and C headers of the models (tests/cli/tests.cmake generates both).
 #include "cart_double_pendulum.h"
 #include "cart_double_pendulum.hpp"
 #include "cart_double_pendulum_tree.h"

@@ -1,4 +1,4 @@
-// Compiled (not run) by the warning tests of dissipation_tests.cmake: the headers of models with
+// Compiled (not run) by the warning tests of compile/tests.cmake: the headers of models with
 // dissipation and input maps (both formulations, the loop forms, furuta_rig), every function, for
 // T = double, float and a dual number, under -Wall -Wextra -Wshadow -Wconversion -Werror.
 #include "chain_planar_9_driven.hpp"

@@ -1,5 +1,5 @@
 // Real robots from URDF against MuJoCo loading the same files: the importer's model file
-// read numerically (Newton–Euler, test_urdf_reference.hpp) and, once generated, derive's code.
+// read numerically (Newton–Euler, support/urdf_reference.hpp) and, once generated, derive's code.
 #include <doctest/doctest.h>
 
 #include <cmath>
