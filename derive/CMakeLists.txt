@@ -31,7 +31,7 @@ target_link_libraries(derive_io PUBLIC tomlplusplus::tomlplusplus PkgConfig::URD
 
 derive_layer(mechanics DEPENDS model SOURCES kinematics.cpp mechanics.cpp tree.cpp)
 
-derive_layer(recursive DEPENDS mechanics SOURCES program.cpp recursive_dynamics.cpp)
+derive_layer(recursive DEPENDS mechanics SOURCES ltdl.cpp program.cpp program_evaluator.cpp recursive_dynamics.cpp spatial.cpp)
 
 derive_layer(checks DEPENDS recursive io
   SOURCES expression_diff.cpp model_diff.cpp numeric_checks.cpp paper_diff.cpp singularities.cpp structural_checks.cpp)

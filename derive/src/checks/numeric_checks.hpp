@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "model/model.hpp"
-#include "recursive/program.hpp"
+#include "recursive/program_evaluator.hpp"
 #include "recursive/recursive_dynamics.hpp"
 #include "checks/structural_checks.hpp"
 

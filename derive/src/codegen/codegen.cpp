@@ -590,22 +590,15 @@ private:
                               arguments({"p", "q", "dq", "sq"}, {"dp"})),
                      F::momentum_tangent);
         adding_helpers_ = false;
-        long ancestors = 0;
-        for (unsigned k = 0; k < n_; ++k)
-            for (int i = tree.parent[k]; i >= 0; i = tree.parent[static_cast<unsigned>(i)]) ++ancestors;
+        // The loops of ltdl_factor and ltdl_solve make the steps of ltdl.hpp's walks: their counts.
+        const LtdlOperations ltdl = ltdl_operations(tree);
         solve_ops_ = OpCount{};
-        solve_ops_.multiplications = 2 * ancestors + n_;
-        solve_ops_.additions = 2 * ancestors;
-        OpCount factor;  // Σ over k of its ancestors i: 1 mul + (depth of i + 1) multiply-adds
-        factor.divisions = n_;
-        for (unsigned k = 0; k < n_; ++k)
-            for (int i = tree.parent[k]; i >= 0; i = tree.parent[static_cast<unsigned>(i)]) {
-                factor.multiplications += 1;
-                for (int j = i; j >= 0; j = tree.parent[static_cast<unsigned>(j)]) {
-                    factor.multiplications += 1;
-                    factor.additions += 1;
-                }
-            }
+        solve_ops_.multiplications = ltdl.solve_multiplications;
+        solve_ops_.additions = ltdl.solve_additions;
+        OpCount factor;
+        factor.divisions = ltdl.factor_divisions;
+        factor.multiplications = ltdl.factor_multiplications;
+        factor.additions = ltdl.factor_additions;
         forward_ops_ = helper_ops_["mass_and_bias"];
         forward_ops_ += factor;
         forward_ops_ += solve_ops_;

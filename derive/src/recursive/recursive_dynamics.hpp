@@ -4,6 +4,7 @@
 #pragma once
 
 #include "model/model.hpp"
+#include "recursive/ltdl.hpp"
 #include "recursive/program.hpp"
 
 namespace derive {
@@ -33,11 +34,7 @@ enum class DynamicsFunction {
 /// Direction symbols of the tangent programs (the same for every program of a model): sq_0 … sq_{n−1}, then sdq_0 … sdq_{n−1}.
 std::vector<GiNaC::symbol> direction_symbols(const Model& model);
 
-/// Coordinates in tree order (parents first) and, for each position, the position of the
-/// nearest moving ancestor (−1 at a root): the sparsity of L in M = Lᵀ D L.
-struct CoordinateTree {
-    std::vector<int> order, parent;
-};
+/// The model's coordinate tree: moving bodies in body order, each with its nearest moving ancestor.
 CoordinateTree coordinate_tree(const Model& model);
 
 /// The program of one function for a tree-form model (model.tree_form), in the model's own
