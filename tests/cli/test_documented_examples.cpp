@@ -16,7 +16,7 @@ namespace {
 
 /// derive run in `folder` (the source folder by default), stdout only (the pages show stdout;
 /// warnings go to stderr).
-RunResult derive_at_root(const std::string& arguments, const std::string& folder = source_path("")) {
+RunResult derive_in(const std::string& arguments, const std::string& folder = source_path("")) {
     return run("cd '" + folder + "' && '" + derive_binary() + "' " + arguments, " 2>/dev/null");
 }
 
@@ -51,7 +51,6 @@ std::string unwrapped(std::string page) {
     return page;
 }
 
-
 /// The block after `marker` is a transcript: "$ derive ARGS", then the output with "..." where
 /// lines are left out. Runs derive with ARGS in `folder` and requires that exit status and
 /// those lines.
@@ -61,7 +60,7 @@ void require_abridged_output(const std::string& page, const std::string& marker,
     REQUIRE(shown.size() > 2);
     const std::string prompt = "$ derive ";
     REQUIRE(shown[0].compare(0, prompt.size(), prompt) == 0);
-    RunResult r = derive_at_root(shown[0].substr(prompt.size()), folder);
+    RunResult r = derive_in(shown[0].substr(prompt.size()), folder);
     INFO(shown[0]);
     CHECK(r.status == status);
     const std::vector<std::string> out = lines_of(r.out);
@@ -116,7 +115,7 @@ TEST_CASE("derive check on the worked example prints what docs/paper-files.md sh
     const std::string page = read_file(source_path("docs/paper-files.md"));
     const std::string arguments = "check tests/data/papers/pendulum.toml tests/data/papers/pendulum_paper.toml";
     CHECK(unwrapped(page).find("`derive " + arguments + "`") != std::string::npos);
-    RunResult r = derive_at_root(arguments);
+    RunResult r = derive_in(arguments);
     CHECK(r.status == 1);
     // The statuses the page explains, pinned apart from the page.
     for (const char* line : {"(1)   x_bob           match", "(2)   z_bob           match",
@@ -132,7 +131,7 @@ TEST_CASE("derive check --json gives the entry for (5) that docs/paper-files.md 
     const std::string page = read_file(source_path("docs/paper-files.md"));
     const std::string entry = block_after(page, "`derive check --json` prints");
     REQUIRE(entry.find("\"number\": \"5\"") != std::string::npos);
-    RunResult r = derive_at_root("check tests/data/papers/pendulum.toml tests/data/papers/pendulum_paper.toml --json");
+    RunResult r = derive_in("check tests/data/papers/pendulum.toml tests/data/papers/pendulum_paper.toml --json");
     CHECK(r.status == 1);
     // One line an entry: the shown line (without its newline) is a line of the output, up to
     // the comma that separates it from the next entry.
