@@ -2,7 +2,7 @@
 add_executable(bench_runtime bench_runtime.cpp)
 target_link_libraries(bench_runtime PRIVATE derive_runtime derive_warnings)
 target_include_directories(bench_runtime PRIVATE ${PROJECT_SOURCE_DIR}/generated)
-# The SciPy comparison runs python3 with SciPy (the same search as tests/runtime_tests.cmake).
+# The SciPy comparison runs python3 with SciPy (the same search as tests/runtime/tests.cmake).
 set(DERIVE_BENCH_PYTHON3 "python3")
 find_program(DERIVE_BENCH_PYTHON3_ON_PATH python3)
 foreach(candidate ${DERIVE_BENCH_PYTHON3_ON_PATH} /usr/bin/python3)
