@@ -12,11 +12,16 @@ const std::string model = source_path("derive/models/furuta_paper.toml");
 const std::string paper = source_path("derive/papers/furuta_paper_equations.toml");
 }  // namespace
 
-TEST_CASE("check exits 1 on the paper (it has mistakes) and 0 on a model against itself") {
+TEST_CASE("check exits 1 on the paper (it has mistakes), diff exits 0 on a model against itself") {
     auto r = run(derive_binary() + " check '" + model + "' '" + paper + "'");
     CHECK(r.status == 1);
     CHECK(r.out.find("(24)  v2_pendulum     differs") != std::string::npos);
     CHECK(r.out.find("25 match, 1 equivalent, 3 differ") != std::string::npos);
+    // A model against itself: every quantity matches, nothing differs, status 0.
+    auto same = run(derive_binary() + " diff '" + model + "' '" + model + "'");
+    CHECK(same.status == 0);
+    CHECK(same.out.find("7 match, 0 differ\n") != std::string::npos);
+    CHECK(same.out.find("differs") == std::string::npos);
 }
 
 TEST_CASE("check --json prints one JSON object") {
@@ -56,11 +61,12 @@ TEST_CASE("errors go to stderr with file:line:column and status 2") {
 }
 
 TEST_CASE("--help works for every subcommand") {
-    for (const char* sub : {"", " equations", " check"}) {
+    for (const char* sub : {"", " equations", " check", " generate", " diff", " import"}) {
         auto r = run(derive_binary() + sub + " --help");
         INFO(sub);
         CHECK(r.status == 0);
-        CHECK(r.out.find("Usage") != std::string::npos);
+        // Each subcommand's own usage line, not the top-level one printed for an unknown word.
+        CHECK(r.out.find(std::string("Usage: derive") + sub + " [OPTIONS]") != std::string::npos);
     }
 }
 

@@ -4,6 +4,7 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <regex>
 #include <vector>
 
 #include "test_support.hpp"
@@ -93,10 +94,23 @@ TEST_CASE("the header includes nothing but <cmath>") {
     CHECK(h.find("pow(") == std::string::npos);
 }
 
-TEST_CASE("--stats reports operation counts before and after optimization") {
+TEST_CASE("--stats has a row for every generated function, and optimization never adds operations") {
+    // The numbers themselves are pinned by a golden of the whole table; here, what holds for
+    // every model: one row per function, and CSE only removes work.
     std::string out = temp_folder("stats");
     auto r = run(derive_binary() + " generate '" + source_path("derive/models/furuta_paper.toml") + "' -o '" + out + "' --stats");
     CHECK(r.status == 0);
-    CHECK(r.out.find("forward_dynamics") != std::string::npos);
-    CHECK(r.out.find("before optimization") != std::string::npos);
+    CHECK(r.out.find("formulation: lagrange\nfunction           before optimization") == 0);
+    const std::regex row(R"(\n(\w+) +[^\n(]*\((\d+) in all\) +[^\n(]*\((\d+) in all\))");
+    std::vector<std::string> functions;
+    for (std::sregex_iterator m(r.out.begin(), r.out.end(), row), end; m != end; ++m) {
+        functions.push_back((*m)[1]);
+        long before = std::stol((*m)[2]), after = std::stol((*m)[3]);
+        INFO((*m)[0].str());
+        CHECK(after <= before);
+        if ((*m)[1] == "forward_dynamics") CHECK(after < before);  // sin/cos of theta1 shared at least
+    }
+    CHECK(functions == std::vector<std::string>{"mass_matrix", "coriolis_matrix", "gravity", "forward_dynamics",
+                                                "inverse_dynamics", "dissipative_forces", "kinetic_energy",
+                                                "potential_energy", "rhs", "rhs_jacobian"});
 }

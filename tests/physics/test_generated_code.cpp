@@ -238,6 +238,10 @@ void check_same_numbers() {
         A::rhs_jacobian(s.p, s.x.data(), s.u.data(), ja.data(), ba.data());
         B::rhs_jacobian(pb, s.x.data(), s.u.data(), jb.data(), bb.data());
         CHECK(relative_error(column_major(ja.data(), A::nx, A::nx), column_major(jb.data(), A::nx, A::nx)) < tight * 10);
+        // B = d(dx)/du: its lower half is M⁻¹ dQ/du, solved by each path in its own order, so
+        // rounding differs as in A's solves: A's bound.
+        REQUIRE(A::nu > 0);
+        CHECK(relative_error(column_major(ba.data(), A::nx, A::nu), column_major(bb.data(), A::nx, A::nu)) < tight * 10);
     }
 }
 
