@@ -63,7 +63,7 @@ TEST_CASE("errors go to stderr with file:line:column and status 2") {
 TEST_CASE("--help works for every subcommand") {
     for (const char* sub : {"", " equations", " check", " generate", " diff", " import"}) {
         auto r = run(derive_binary() + sub + " --help");
-        INFO(sub);
+        INFO("derive", std::string(sub), " --help:\n", r.out);
         CHECK(r.status == 0);
         // Each subcommand's own usage line, not the top-level one printed for an unknown word.
         CHECK(r.out.find(std::string("Usage: derive") + sub + " [OPTIONS]") != std::string::npos);

@@ -106,7 +106,7 @@ TEST_CASE("--stats has a row for every generated function, and optimization neve
     for (std::sregex_iterator m(r.out.begin(), r.out.end(), row), end; m != end; ++m) {
         functions.push_back((*m)[1]);
         long before = std::stol((*m)[2]), after = std::stol((*m)[3]);
-        INFO((*m)[0].str());
+        INFO((*m)[1].str(), ": ", before, " operations before optimization, ", after, " after");
         CHECK(after <= before);
         if ((*m)[1] == "forward_dynamics") CHECK(after < before);  // sin/cos of theta1 shared at least
     }

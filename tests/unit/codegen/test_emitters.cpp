@@ -15,7 +15,7 @@ using test_support::source_path;
 
 namespace {
 
-const char* const regenerate =
+const std::string regenerate =
     "if the change is intended, regenerate the goldens from the source folder with\n"
     "  derive generate tests/data/slider.toml -o tests/data/golden\n"
     "  derive generate tests/data/slider.toml --c -o tests/data/golden\n"

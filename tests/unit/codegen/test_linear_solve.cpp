@@ -73,7 +73,8 @@ TEST_CASE("the linear-solve recipe solves M x = b as Eigen does, closed form and
                 Eigen::VectorXd expected = M.llt().solve(b);
                 Eigen::VectorXd x = solution(x_statements, run(factor_and_solve, env), "x", n);
                 Eigen::VectorXd y = solution(once, run(once, env), "y", n);
-                INFO("n = ", n, ", ", method == SolveMethod::ldlt ? "LDLT" : "closed form", ", sample ", sample);
+                const std::string asked = method == SolveMethod::ldlt ? "LDLT" : "closed form";
+                INFO("n = ", n, ", ", asked, " asked, sample ", sample);
                 INFO("M =\n", M, "\nb = ", b.transpose(), "\nEigen x = ", expected.transpose(), "\nrecipe x = ", x.transpose(),
                      "\nsolve once y = ", y.transpose());
                 // Both solves are backward stable: error ≲ n² eps cond(M) ‖x‖ ≈ 36 × 1.1e-16 × 7 ≈ 3e-14
