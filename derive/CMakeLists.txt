@@ -20,7 +20,7 @@ target_link_libraries(derive_base PUBLIC Threads::Threads)
 target_include_directories(derive_base PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 
 derive_layer(symbolic DEPENDS base
-  SOURCES cse.cpp expression_parser.cpp expression_text.cpp printer.cpp real_constants.cpp trig_canonical.cpp)
+  SOURCES cse.cpp expression_parser.cpp expression_text.cpp notation.cpp printer.cpp printer_mathml.cpp real_constants.cpp trig_canonical.cpp)
 target_link_libraries(derive_symbolic PUBLIC PkgConfig::GINAC PkgConfig::CLN)
 
 derive_layer(model DEPENDS symbolic SOURCES dimensions.cpp generalized_forces.cpp model.cpp units.cpp)
@@ -37,7 +37,7 @@ derive_layer(checks DEPENDS recursive io
   SOURCES expression_diff.cpp model_diff.cpp numeric_checks.cpp paper_diff.cpp singularities.cpp structural_checks.cpp)
 target_link_libraries(derive_checks PUBLIC Eigen3::Eigen)
 
-derive_layer(report DEPENDS checks SOURCES report.cpp)
+derive_layer(report DEPENDS checks SOURCES check_report.cpp equations_report.cpp markup.cpp)
 
 derive_layer(codegen DEPENDS checks
   SOURCES codegen.cpp emit_c.cpp emit_cpp.cpp function_code.cpp linear_solve.cpp op_count.cpp)

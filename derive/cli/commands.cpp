@@ -18,7 +18,8 @@
 #include "io/paper.hpp"
 #include "checks/paper_diff.hpp"
 #include "checks/singularities.hpp"
-#include "report/report.hpp"
+#include "report/check_report.hpp"
+#include "report/equations_report.hpp"
 #include "checks/structural_checks.hpp"
 #include "base/time_budget.hpp"
 
@@ -113,11 +114,9 @@ int run_check(const CommonOptions& common, const CheckOptions& options) {
     bool structure_ok = true;
     for (const auto& c : checks) structure_ok = structure_ok && c.passed;
     if (options.json) {
-        std::cout << to_json(diff, &checks);
+        std::cout << check_report_json(diff, &checks);
     } else {
-        std::cout << to_text(diff) << "\nstructural checks of the derivation:\n";
-        for (const auto& c : checks)
-            std::cout << "  " << (c.passed ? "ok    " : "FAILED") << " " << c.name << (c.detail.empty() ? "" : ": " + c.detail) << "\n";
+        std::cout << check_report_text(diff, checks);
     }
     timer.stage("print");
     if (!options.html.empty()) {
@@ -246,7 +245,7 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
             std::printf("%-18s %-62s %s\n", s.function.c_str(), s.before.str().c_str(), s.after.str().c_str());
         if (!checks.empty()) {
             std::printf("structural checks of the recursive formulation:\n");
-            for (const auto& c : checks) std::printf("  %s %s: %s\n", c.passed ? "ok    " : "FAILED", c.name.c_str(), c.detail.c_str());
+            std::fputs(check_lines(checks).c_str(), stdout);
         }
     }
     return exit_ok;
@@ -267,7 +266,7 @@ int run_diff(const CommonOptions& common, const DiffOptions& options) {
     ModelDiff diff = diff_models(a, ma, b, mb);
     timer.stage("diff");
     watchdog.disarm();
-    std::cout << (options.json ? to_json(diff) : to_text(diff));
+    std::cout << (options.json ? model_diff_json(diff) : model_diff_text(diff));
     return diff.any_differs() ? exit_differs : exit_ok;
 }
 

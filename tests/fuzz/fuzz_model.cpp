@@ -7,7 +7,7 @@
 #include "mechanics/mechanics.hpp"
 #include "io/model_file.hpp"
 #include "checks/numeric_checks.hpp"
-#include "report/report.hpp"
+#include "report/equations_report.hpp"
 #include "checks/structural_checks.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,10 +1,6 @@
 // Renames model B's symbols to model A's, then compares quantity by quantity.
 #include "checks/model_diff.hpp"
 
-#include <sstream>
-
-#include "base/json.hpp"
-
 namespace derive {
 
 using GiNaC::ex;
@@ -57,38 +53,6 @@ ModelDiff diff_models(const Model& a, const Mechanics& ma, const Model& b, const
     compare("G", ma.G, mb.G);
     compare("Q", ma.Q, mb.Q);
     return out;
-}
-
-std::string to_text(const ModelDiff& diff) {
-    std::ostringstream s;
-    s << "model " << diff.a << " against model " << diff.b << "\n\n";
-    int differ = 0;
-    for (const auto& q : diff.quantities) {
-        s << q.quantity << std::string(q.quantity.size() < 4 ? 4 - q.quantity.size() : 1, ' ') << (q.terms.equal ? "match" : "differs") << "\n";
-        if (!q.detail.empty()) s << "    " << q.detail << "\n";
-        if (q.terms.equal) continue;
-        ++differ;
-        s << "    " << diff.a << " - " << diff.b << " = " << q.terms.difference << "\n";
-        for (const auto& t : q.terms.only_in_a) s << "    only in " << diff.a << ": " << t << "\n";
-        for (const auto& t : q.terms.only_in_b) s << "    only in " << diff.b << ": " << t << "\n";
-    }
-    s << "\n" << diff.quantities.size() - static_cast<std::size_t>(differ) << " match, " << differ << " differ\n";
-    return s.str();
-}
-
-std::string to_json(const ModelDiff& diff) {
-    std::ostringstream s;
-    s << "{\"model_a\": " << json_string(diff.a) << ", \"model_b\": " << json_string(diff.b) << ", \"quantities\": [";
-    for (std::size_t i = 0; i < diff.quantities.size(); ++i) {
-        const auto& q = diff.quantities[i];
-        s << (i ? ",\n  " : "\n  ") << "{\"quantity\": " << json_string(q.quantity) << ", \"status\": \""
-          << (q.terms.equal ? "match" : "differs") << "\", \"difference\": " << json_string(q.terms.difference)
-          << ", \"only_in_a\": " << json_list(q.terms.only_in_a) << ", \"only_in_b\": " << json_list(q.terms.only_in_b);
-        if (!q.detail.empty()) s << ", \"detail\": " << json_string(q.detail);
-        s << "}";
-    }
-    s << "\n]}\n";
-    return s.str();
 }
 
 }  // namespace derive

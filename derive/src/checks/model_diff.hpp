@@ -26,7 +26,4 @@ struct ModelDiff {
 /// and those of one model only appear as themselves in the difference.
 ModelDiff diff_models(const Model& a, const Mechanics& ma, const Model& b, const Mechanics& mb);
 
-std::string to_text(const ModelDiff& diff);
-std::string to_json(const ModelDiff& diff);
-
 }  // namespace derive

@@ -1,9 +1,5 @@
-// Per-equation status, and the text and JSON reports of `derive check`.
+// Per-equation status of a paper's printed equations against the derivation.
 #include "checks/paper_diff.hpp"
-
-#include "base/json.hpp"
-
-#include <sstream>
 
 #include "checks/structural_checks.hpp"
 #include "base/time_budget.hpp"
@@ -72,65 +68,6 @@ PaperDiff diff_against_paper(const Model& model, const Mechanics& mech, const Pa
         out.equations.push_back(std::move(d));
     }
     return out;
-}
-
-std::string to_json(const PaperDiff& diff, const std::vector<CheckResult>* checks) {
-    std::ostringstream s;
-    s << "{\"model\": " << json_string(diff.model) << ", \"paper\": " << json_string(diff.paper) << ", \"equations\": [";
-    for (std::size_t i = 0; i < diff.equations.size(); ++i) {
-        const EquationDiff& e = diff.equations[i];
-        s << (i ? ",\n  " : "\n  ") << "{\"number\": " << json_string(e.number) << ", \"quantity\": " << json_string(e.quantity)
-          << ", \"status\": " << json_string(to_string(e.status)) << ", \"difference\": " << json_string(e.terms.difference)
-          << ", \"only_in_paper\": " << json_list(e.terms.only_in_a) << ", \"only_in_derived\": " << json_list(e.terms.only_in_b);
-        if (!e.detail.empty()) s << ", \"detail\": " << json_string(e.detail);
-        if (!e.notation_used.empty()) s << ", \"notation\": " << json_list(e.notation_used);
-        s << "}";
-    }
-    s << "\n], \"not_checked\": [";
-    for (std::size_t i = 0; i < diff.not_checked.size(); ++i)
-        s << (i ? ", " : "") << "{\"number\": " << json_string(diff.not_checked[i].number)
-          << ", \"reason\": " << json_string(diff.not_checked[i].reason) << "}";
-    s << "]";
-    if (checks) {
-        s << ", \"structural_checks\": [";
-        for (std::size_t i = 0; i < checks->size(); ++i)
-            s << (i ? ", " : "") << "{\"check\": " << json_string((*checks)[i].name)
-              << ", \"passed\": " << ((*checks)[i].passed ? "true" : "false") << ", \"detail\": " << json_string((*checks)[i].detail) << "}";
-        s << "]";
-    }
-    s << "}\n";
-    return s.str();
-}
-
-std::string to_text(const PaperDiff& diff) {
-    std::ostringstream s;
-    int counts[3] = {0, 0, 0};
-    s << "model " << diff.model << " against " << diff.paper << "\n\n";
-    for (const EquationDiff& e : diff.equations) {
-        ++counts[static_cast<int>(e.status)];
-        std::string label = "(" + e.number + ")";
-        s << label << std::string(label.size() < 6 ? 6 - label.size() : 1, ' ') << e.quantity
-          << std::string(e.quantity.size() < 16 ? 16 - e.quantity.size() : 1, ' ') << to_string(e.status);
-        if (!e.notation_used.empty()) {
-            s << "  (reading";
-            for (std::size_t i = 0; i < e.notation_used.size(); ++i) s << (i ? "," : "") << " " << e.notation_used[i];
-            s << ")";
-        }
-        s << "\n";
-        if (!e.detail.empty()) s << "      " << e.detail << "\n";
-        if (e.status == DiffStatus::differs) {
-            s << "      printed - derived = " << e.terms.difference << "\n";
-            for (const auto& t : e.terms.only_in_a) s << "      only in paper:   " << t << "\n";
-            for (const auto& t : e.terms.only_in_b) s << "      only in derived: " << t << "\n";
-        }
-    }
-    s << "\n" << counts[0] << " match, " << counts[1] << " equivalent, " << counts[2] << " differ";
-    if (!diff.not_checked.empty()) {
-        s << "; not checked:";
-        for (const auto& n : diff.not_checked) s << " (" << n.number << ")";
-    }
-    s << "\n";
-    return s.str();
 }
 
 }  // namespace derive

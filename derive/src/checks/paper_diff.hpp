@@ -34,8 +34,4 @@ struct PaperDiff {
 /// the detail then says whether it keeps Ṁ − 2C skew-symmetric.
 PaperDiff diff_against_paper(const Model& model, const Mechanics& mech, const Paper& paper);
 
-/// With `checks`, the object also carries "structural_checks": [{"check", "passed", "detail"}].
-std::string to_json(const PaperDiff& diff, const std::vector<CheckResult>* checks = nullptr);
-std::string to_text(const PaperDiff& diff);
-
 }  // namespace derive

@@ -137,11 +137,11 @@ private:
         }
         // Inputs keep the file's order, as coordinates do: u is a vector of the generated API.
 
-        for (auto& c : model_.coordinates) c.q = GiNaC::realsymbol(c.name, tex_name(c.name, 0));
-        for (auto& c : model_.coordinates) c.dq = GiNaC::realsymbol("d" + c.name, tex_name(c.name, 1));
-        for (auto& c : model_.coordinates) c.ddq = GiNaC::realsymbol("dd" + c.name, tex_name(c.name, 2));
-        for (auto& p : model_.parameters) p.symbol = GiNaC::realsymbol(p.name, tex_name(p.name, 0));
-        for (auto& u : model_.inputs) u.symbol = GiNaC::realsymbol(u.name, tex_name(u.name, 0));
+        for (auto& c : model_.coordinates) c.q = GiNaC::realsymbol(c.name);
+        for (auto& c : model_.coordinates) c.dq = GiNaC::realsymbol("d" + c.name);
+        for (auto& c : model_.coordinates) c.ddq = GiNaC::realsymbol("dd" + c.name);
+        for (auto& p : model_.parameters) p.symbol = GiNaC::realsymbol(p.name);
+        for (auto& u : model_.inputs) u.symbol = GiNaC::realsymbol(u.name);
     }
 
     // What may appear where: positions, orientation angles, potentials and gravity
@@ -723,20 +723,6 @@ private:
         std::ostringstream s;
         s << e;
         return s.str();
-    }
-
-    static std::string tex_name(const std::string& name, int dots) {
-        static const std::set<std::string> greek = {"alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta",
-                                                    "iota", "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "sigma",
-                                                    "tau", "upsilon", "phi", "chi", "psi", "omega"};
-        std::size_t digits = name.size();
-        while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
-        std::string stem = name.substr(0, digits), sub = name.substr(digits);
-        std::string tex = greek.count(stem) ? "\\" + stem : stem;
-        if (dots == 1) tex = "\\dot{" + tex + "}";
-        if (dots == 2) tex = "\\ddot{" + tex + "}";
-        if (!sub.empty()) tex += "_{" + sub + "}";
-        return tex;
     }
 
     toml_access::Document doc_;

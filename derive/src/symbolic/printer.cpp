@@ -10,6 +10,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "symbolic/notation.hpp"
+
 namespace derive {
 namespace {
 
@@ -74,11 +76,7 @@ private:
 
     std::string symbol(const GiNaC::symbol& s) const {
         if (style_.symbol_name) return style_.symbol_name(s);
-        if (style_.syntax == Syntax::latex) {
-            std::ostringstream o;
-            o << GiNaC::latex << ex(s);
-            return o.str();
-        }
+        if (style_.syntax == Syntax::latex) return tex_symbol(s.get_name());
         return s.get_name();
     }
 

@@ -17,7 +17,7 @@ enum class Syntax { ginac, latex, cpp, c };
 
 struct PrintStyle {
     Syntax syntax = Syntax::ginac;
-    /// Name of a symbol in the output; by default its GiNaC name (LaTeX: its TeX name).
+    /// Name of a symbol in the output; by default its GiNaC name (LaTeX: tex_symbol of it).
     std::function<std::string(const GiNaC::symbol&)> symbol_name;
     /// C++ only: the scalar type that wraps every literal, e.g. T(0.5) (C prints 0.5).
     std::string scalar = "T";
@@ -32,7 +32,7 @@ bool prints_negated(const GiNaC::ex& sum);
 
 /// GiNaC syntax; the text parses back to the same expression.
 std::string stable_print(const GiNaC::ex& e);
-/// LaTeX with the symbols' TeX names.
+/// LaTeX, each symbol's name written by tex_symbol (notation.hpp).
 std::string latex_print(const GiNaC::ex& e);
 
 /// Shortest decimal text that reads back as exactly the double nearest to `v`.

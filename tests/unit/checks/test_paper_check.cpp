@@ -7,6 +7,7 @@
 #include "io/model_file.hpp"
 #include "base/json.hpp"
 #include "checks/paper_diff.hpp"
+#include "report/check_report.hpp"
 #include "test_support.hpp"
 
 using namespace derive;
@@ -114,7 +115,7 @@ TEST_CASE("a corrected (24) matches, so the check is not simply negative about i
 
 TEST_CASE("JSON output has the documented shape") {
     Checked c = check_text(transcription());
-    std::string json = to_json(c.diff);
+    std::string json = check_report_json(c.diff);
     CHECK(json.rfind("{\"model\": \"furuta_paper\", \"paper\": \"paper.toml\", \"equations\": [", 0) == 0);
     CHECK(json.find("{\"number\": \"24\", \"quantity\": \"v2_pendulum\", \"status\": \"differs\", \"difference\": ") !=
           std::string::npos);
