@@ -7,7 +7,7 @@ using namespace derive;
 using GiNaC::ex;
 
 namespace {
-GiNaC::realsymbol a("a"), b("b"), x("x"), theta1("theta1");
+GiNaC::realsymbol a("a"), b("b"), x("x"), z("z"), theta1("theta1");
 const MathMLPrinter mml;
 std::string print(const ex& e) { return mml.expression(e); }
 const std::string times = "<mo>&#x2062;</mo>";
@@ -43,6 +43,8 @@ TEST_CASE("sums: terms in text order, negative terms subtracted") {
 TEST_CASE("products: coefficient first, plain factors before sin and cos, a sum factor in parentheses") {
     CHECK(print(2 * b * a) == "<mrow><mn>2</mn>" + times + mi_a + times + mi_b + "</mrow>");
     CHECK(print(GiNaC::sin(x) * b) == "<mrow>" + mi_b + times + sin_of(mi_x) + "</mrow>");
+    // z after cos in the text order, but plain factors go first.
+    CHECK(print(GiNaC::cos(x) * z) == "<mrow><mi>z</mi>" + times + "<mrow><mi>cos</mi><mo>&#x2061;</mo>" + paren(mi_x) + "</mrow></mrow>");
     CHECK(print(-a * b) == "<mrow><mo>−</mo><mrow>" + mi_a + times + mi_b + "</mrow></mrow>");
     ex factored = GiNaC::mul(a, GiNaC::add(a, b));  // kept unexpanded
     CHECK(print(factored) == "<mrow>" + mi_a + times + paren("<mrow>" + mi_a + "<mo>+</mo>" + mi_b + "</mrow>") + "</mrow>");
