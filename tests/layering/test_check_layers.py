@@ -34,7 +34,7 @@ def main():
     cases = [
         ("upward include", [("src/model/model.hpp", '#include "codegen/codegen.hpp"')],
          "model includes \"codegen/codegen.hpp\" from codegen, a layer above it"),
-        ("sibling include", [("src/report/report.cpp", '#include "codegen/codegen.hpp"')],
+        ("sibling include", [("src/report/equations_report.cpp", '#include "codegen/codegen.hpp"')],
          "from its sibling layer codegen"),
         ("cycle in a layer", [("src/base/json.hpp", '#include "base/diagnostics.hpp"'),
                               ("src/base/diagnostics.cpp", '#include "base/json.hpp"')],
