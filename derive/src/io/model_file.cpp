@@ -1,8 +1,6 @@
 // TOML model file → Model: structure, names, expressions, then physical validity.
 #include "io/model_file.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -12,6 +10,7 @@
 #include "base/identifiers.hpp"
 #include "symbolic/expression_text.hpp"
 #include "model/generalized_forces.hpp"
+#include "model/validate.hpp"
 #include "io/toml_access.hpp"
 
 namespace derive {
@@ -39,8 +38,7 @@ public:
         read_bodies();
         read_potentials();
         read_generalized_forces();
-        check_dimensions();
-        validate_physics();
+        validate(model_);
         return std::move(model_);
     }
 
@@ -75,6 +73,7 @@ private:
             coordinate.description = doc_.optional_string(c, "description");
             coordinate.pos = pos;
             model_.coordinates.push_back(coordinate);
+            model_.coordinates.back().unit_pos = c.contains("unit") ? doc_.pos_of(c, "unit") : SourcePos{};
             if (c.contains("unit"))
                 model_.coordinates.back().dimension =
                     parse_unit(model_.coordinates.back().unit, doc_.pos_of(c, "unit"), "coordinate '" + name + "' unit");
@@ -118,7 +117,7 @@ private:
                 if (t.contains("generalized_force")) {
                     u.mapped = true;
                     u.unit = doc_.optional_string(t, "unit");
-                    if (t.contains("unit")) u.dimension = parse_unit(u.unit, doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
+                    if (t.contains("unit")) u.dimension = parse_unit(u.unit, u.unit_pos = doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
                     u.description = doc_.optional_string(t, "description");
                     model_.inputs.push_back(u);
                     continue;
@@ -130,7 +129,7 @@ private:
                     throw InputError(doc_.pos_of(t, "coordinate"), "input '" + u.name + "' acts on unknown coordinate '" + on + "'");
                 u.coordinate = static_cast<std::size_t>(it - model_.coordinates.begin());
                 u.unit = doc_.optional_string(t, "unit");
-                if (t.contains("unit")) u.dimension = parse_unit(u.unit, doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
+                if (t.contains("unit")) u.dimension = parse_unit(u.unit, u.unit_pos = doc_.pos_of(t, "unit"), "input '" + u.name + "' unit");
                 u.description = doc_.optional_string(t, "description");
                 model_.inputs.push_back(u);
             }
@@ -191,6 +190,15 @@ private:
                 expression(a[2], context + " " + key + "[2]", refused)};
     }
 
+    /// Where `key` of `t` and its three components are (after vector3() has read them).
+    Positions3 positions3(const toml::table& t, const std::string& key) const {
+        Positions3 p;
+        p.at = doc_.pos_of(t, key);
+        if (const toml::array* a = t.get_as<toml::array>(key))
+            for (std::size_t k = 0; k < 3 && k < a->size(); ++k) p.entry[k] = doc_.pos_of((*a)[k]);
+        return p;
+    }
+
     void read_bodies() {
         const toml::array& arr = doc_.required_array(doc_.root(), "bodies", "the model");
         if (arr.empty()) throw InputError(doc_.pos_of(arr), "the model needs at least one body");
@@ -214,7 +222,9 @@ private:
                 throw InputError(b.pos, ctx + " needs both 'mass' and 'position' (of its centre of mass), or neither");
             if (b.has_mass) {
                 b.mass = expression(t, "mass", ctx);
+                b.mass_pos = doc_.pos_of(t, "mass");
                 b.position = vector3(t, "position", ctx, in_position_);
+                b.position_pos = positions3(t, "position");
             }
             if (t.contains("rotation") && (t.contains("orientation") || t.contains("inertia")))
                 throw InputError(doc_.pos_of(t, "rotation"),
@@ -224,11 +234,16 @@ private:
                 doc_.allow_only(r, {"inertia", "rate"});
                 b.rotation = Body::Rotation::scalar;
                 b.axis_inertia = expression(r, "inertia", ctx + " rotation");
+                b.axis_inertia_pos = doc_.pos_of(r, "inertia");
                 b.rate = expression(r, "rate", ctx + " rotation", in_rate_);
+                b.rate_pos = doc_.pos_of(r, "rate");
             } else if (t.contains("orientation") || t.contains("inertia")) {
                 read_tensor_rotation(t, b, ctx);
             }
-            if (t.contains("potential")) b.potential = expression(t, "potential", ctx, in_potential_);
+            if (t.contains("potential")) {
+                b.potential = expression(t, "potential", ctx, in_potential_);
+                b.potential_pos = doc_.pos_of(t, "potential");
+            }
             if (!b.has_mass && b.rotation == Body::Rotation::none)
                 throw InputError(b.pos, ctx + " has neither mass and position nor rotational inertia: it adds no kinetic energy");
             model_.bodies.push_back(std::move(b));
@@ -275,10 +290,14 @@ private:
                 doc_.allow_only(*o, {"xyz", "rpy"});
                 if (o->contains("xyz")) b.origin_xyz = vector3(*o, "xyz", ctx + " origin");
                 if (o->contains("rpy")) b.origin_rpy = vector3(*o, "rpy", ctx + " origin");
+                b.origin_xyz_pos = positions3(*o, "xyz");
+                b.origin_rpy_pos = positions3(*o, "rpy");
             }
             b.has_mass = t.contains("mass");
             if (b.has_mass) b.mass = expression(t, "mass", ctx);
+            if (b.has_mass) b.mass_pos = doc_.pos_of(t, "mass");
             if (t.contains("com")) b.com = vector3(t, "com", ctx);
+            b.com_pos = positions3(t, "com");
             if (t.contains("inertia")) read_inertia(t, b, ctx);
             if (!b.has_mass && (t.contains("com") || t.contains("inertia")))
                 throw InputError(doc_.pos_of(t, t.contains("com") ? "com" : "inertia"),
@@ -317,6 +336,7 @@ private:
         b.joint.coordinate = k;
         std::array<GiNaC::ex, 3> axis = j.contains("axis") ? vector3(j, "axis", ctx + " joint") : std::array<GiNaC::ex, 3>{0, 0, 1};
         SourcePos apos = doc_.pos_of(j, "axis");
+        if (j.contains("axis")) b.joint.axis_pos = positions3(j, "axis");
         double norm2 = 0;
         for (const auto& a : axis) {
             if (depends_on_state(a)) throw InputError(apos, ctx + " joint axis must not depend on the state");
@@ -332,18 +352,24 @@ private:
         if (const toml::table* lim = doc_.optional_table(j, "limit", ctx + " joint")) {
             doc_.allow_only(*lim, {"lower", "upper", "velocity", "effort"});
             for (const char* key : {"lower", "upper", "velocity", "effort"})
-                if (lim->contains(key)) b.joint.limits.emplace_back(key, expression(*lim, key, ctx + " joint limit"));
+                if (lim->contains(key)) {
+                    b.joint.limits.emplace_back(key, expression(*lim, key, ctx + " joint limit"));
+                    b.joint.limit_pos.push_back(doc_.pos_of(*lim, key));
+                }
         }
     }
 
     void read_inertia(const toml::table& t, Body& b, const std::string& ctx) {
         const toml::array& rows = doc_.required_array(t, "inertia", ctx);
         if (rows.size() != 3) throw InputError(doc_.pos_of(rows), ctx + " inertia must be a 3×3 array of arrays");
+        b.inertia_pos = doc_.pos_of(t, "inertia");
         for (unsigned i = 0; i < 3; ++i) {
             const toml::array* row = rows[i].as_array();
             if (!row || row->size() != 3) throw InputError(doc_.pos_of(rows[i]), ctx + " inertia row " + std::to_string(i) + " must have 3 entries");
-            for (unsigned j = 0; j < 3; ++j)
+            for (unsigned j = 0; j < 3; ++j) {
                 b.inertia(i, j) = expression((*row)[j], ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+                b.inertia_entry_pos[i][j] = doc_.pos_of((*row)[j]);
+            }
         }
     }
 
@@ -400,7 +426,7 @@ private:
             std::string axis = doc_.required_string(r, "axis", ctx + " orientation factor");
             if (axis != "x" && axis != "y" && axis != "z")
                 throw InputError(doc_.pos_of(r, "axis"), ctx + " orientation axis must be \"x\", \"y\" or \"z\", not \"" + axis + "\"");
-            b.orientation.push_back({axis[0], expression(r, "angle", ctx + " orientation factor", in_position_)});
+            b.orientation.push_back({axis[0], expression(r, "angle", ctx + " orientation factor", in_position_), doc_.pos_of(r, "angle")});
         }
         read_inertia(t, b, ctx);
     }
@@ -488,242 +514,22 @@ private:
     }
 
     void read_potentials() {
-        if (doc_.root().contains("potential")) model_.potential = expression(doc_.root(), "potential", "the model", in_potential_);
+        if (doc_.root().contains("potential")) {
+            model_.potential = expression(doc_.root(), "potential", "the model", in_potential_);
+            model_.potential_pos = doc_.pos_of(doc_.root(), "potential");
+        }
         if (doc_.root().contains("gravity")) {
             model_.has_gravity = true;
             model_.gravity = vector3(doc_.root(), "gravity", "the model", in_potential_);
+            model_.gravity_pos = positions3(doc_.root(), "gravity");
         }
     }
 
-    // Units and dimensions (README, "Units"): every field against the dimension its place in the
-    // mechanics gives it, before any derivation, so that a position missing its length factor is
-    // an error at that position. With every input of K and U checked, every term of K and U is in
-    // J (tests/test_units.cpp checks the derived K, U and equations of every model).
-    void check_dimensions() {
-        const Dimension one, kg = Dimension::mass(), m = Dimension::length(), s = Dimension::time();
-        const Dimension inertia = kg * m.pow(2), energy = Dimension::energy();
-        if (model_.tree_form) joint_coordinate_units();
-        input_units();
-        const DimensionAnalysis dims = dimension_analysis(model_);
-        auto check = [&](const GiNaC::ex& e, const toml::node& node, const std::optional<Dimension>& want, const std::string& what) {
-            dims.expect(e, want, doc_.pos_of(node), what);
-        };
-        auto check_vector = [&](const std::array<GiNaC::ex, 3>& v, const toml::table& t, const std::string& key, const Dimension& want,
-                                const std::string& what) {
-            if (const toml::array* a = t.get_as<toml::array>(key))
-                for (std::size_t k = 0; k < 3; ++k) check(v[k], (*a)[k], want, what + "[" + std::to_string(k) + "]");
-        };
-        auto check_inertia = [&](const Body& b, const toml::table& t, const std::string& ctx) {
-            const toml::array* rows = t.get_as<toml::array>("inertia");
-            for (unsigned i = 0; rows && i < 3; ++i)
-                for (unsigned j = 0; j < 3; ++j)
-                    check(b.inertia(i, j), *(*rows)[i].as_array()->get(j), inertia,
-                          ctx + " inertia[" + std::to_string(i) + "][" + std::to_string(j) + "]");
-        };
-        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
-            const Body& b = model_.bodies[i];
-            const toml::table& t = *body_tables_[i];
-            const std::string ctx = "body '" + b.name + "'";
-            if (b.has_mass) check(b.mass, *t.get("mass"), kg, ctx + " mass");
-            check_inertia(b, t, ctx);
-            if (b.in_tree) {
-                check_vector(b.com, t, "com", m, ctx + " com");
-                if (const toml::table* o = t.get_as<toml::table>("origin")) {
-                    check_vector(b.origin_xyz, *o, "xyz", m, ctx + " origin xyz");
-                    check_vector(b.origin_rpy, *o, "rpy", one, ctx + " origin rpy");
-                }
-                const toml::table* j = t.get_as<toml::table>("joint");
-                if (!j || b.joint.type == Joint::Type::fixed) continue;
-                // The axis is normalized: its components are checked to agree, and come out pure numbers.
-                check_vector(b.joint.axis, *j, "axis", one, ctx + " joint axis");
-                const std::optional<Dimension>& q = model_.coordinates[b.joint.coordinate].dimension;
-                const toml::table* limit = j->get_as<toml::table>("limit");
-                for (const auto& [key, e] : b.joint.limits) {
-                    std::optional<Dimension> want = q;
-                    if (q && key == "velocity") want = *q / s;
-                    if (key == "effort") want = generalized_force_dimension(model_, b.joint.coordinate);
-                    check(e, *limit->get(key), want, ctx + " joint limit " + key);
-                }
-                continue;
-            }
-            check_vector(b.position, t, "position", m, ctx + " position");
-            if (const toml::table* r = t.get_as<toml::table>("rotation")) {
-                check(b.axis_inertia, *r->get("inertia"), inertia, ctx + " rotation inertia");
-                check(b.rate, *r->get("rate"), one / s, ctx + " rotation rate");
-            }
-            if (const toml::array* o = t.get_as<toml::array>("orientation"))
-                for (std::size_t k = 0; k < b.orientation.size(); ++k)
-                    check(b.orientation[k].angle, *(*o)[k].as_table()->get("angle"), one,
-                          ctx + " orientation[" + std::to_string(k) + "] angle");
-            if (t.contains("potential")) check(b.potential, *t.get("potential"), energy, ctx + " potential");
-        }
-        if (doc_.root().contains("potential")) check(model_.potential, *doc_.root().get("potential"), energy, "the model's potential");
-        if (model_.has_gravity) check_vector(model_.gravity, doc_.root(), "gravity", m / s.pow(2), "gravity");
-        // Dissipation and input maps: generalized forces of each coordinate.
-        for (std::size_t i = 0; i < model_.nq(); ++i) {
-            const Coordinate& c = model_.coordinates[i];
-            const std::optional<Dimension> force = generalized_force_dimension(model_, i);
-            std::optional<Dimension> rate, per_rate;
-            if (c.dimension) rate = *c.dimension / s;
-            if (force && rate) per_rate = *force / *rate;
-            const std::string ctx = "coordinate '" + c.name + "'";
-            if (!c.damping.is_zero()) dims.expect(c.damping, per_rate, c.damping_pos, ctx + " damping (force per unit of rate)");
-            if (!c.coulomb.is_zero()) {
-                dims.expect(c.coulomb, force, c.coulomb_pos, ctx + " coulomb (a generalized force)");
-                dims.expect(c.coulomb_smoothing, rate, c.coulomb_smoothing_pos, ctx + " coulomb_smoothing (a rate)");
-            }
-            for (const Input& u : model_.inputs)
-                if (u.mapped)
-                    dims.expect(u.generalized_force[i], force, u.generalized_force_pos[i],
-                                "input '" + u.name + "' generalized_force on " + c.name + " (a generalized force)");
-        }
-        if (!model_.dissipation.is_zero()) dims.expect(model_.dissipation, energy / s, model_.dissipation_pos, "the dissipation function (a power)");
+    double value_of(const GiNaC::ex& e, const SourcePos& pos, const std::string& what) const {
+        return constant_value(model_, e, pos, what);
     }
 
-    // A revolute joint turns its coordinate by an angle, a prismatic one moves it by a length: a
-    // coordinate without a unit takes it (rad or m); one with a unit must have that dimension.
-    void joint_coordinate_units() {
-        const toml::array& coords = *doc_.root().get_as<toml::array>("coordinates");
-        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
-            const Body& b = model_.bodies[i];
-            if (b.joint.type == Joint::Type::fixed) continue;
-            const bool revolute = b.joint.type == Joint::Type::revolute;
-            const Dimension want = revolute ? Dimension() : Dimension::length();
-            Coordinate& c = model_.coordinates[b.joint.coordinate];
-            if (!c.dimension) {
-                c.unit = revolute ? "rad" : "m";
-                c.dimension = want;
-            } else if (*c.dimension != want) {
-                throw InputError(doc_.pos_of(*coords[b.joint.coordinate].as_table(), "unit"),
-                                 "coordinate '" + c.name + "' unit '" + c.unit + "' is " + c.dimension->describe() + ", but body '" +
-                                     b.name + "' moves it with a " + (revolute ? "revolute" : "prismatic") + " joint (at " +
-                                     b.joint.pos.str() + "), which needs " + (revolute ? "an angle (rad)" : "a length (m)"));
-            }
-        }
-    }
-
-    // An input is a generalized force on its coordinate: energy per unit of it (N for m, N*m for
-    // rad). A unit it does not give is that one.
-    void input_units() {
-        const toml::array* arr = doc_.root().get_as<toml::array>("inputs");
-        for (std::size_t k = 0; k < model_.inputs.size(); ++k) {
-            Input& u = model_.inputs[k];
-            if (u.mapped) continue;  // its own unit (V, A, ...); its map is checked in check_dimensions
-            const Coordinate& c = model_.coordinates[u.coordinate];
-            std::optional<Dimension> want = generalized_force_dimension(model_, u.coordinate);
-            if (!want) continue;
-            if (u.dimension && *u.dimension != *want)
-                throw InputError(doc_.pos_of(*(*arr)[k].as_table(), "unit"),
-                                 "input '" + u.name + "' is a generalized force on coordinate '" + c.name + "' (unit '" + c.unit +
-                                     "'), so its unit must be energy per unit of " + c.name + ", " + want->describe() + "; '" + u.unit +
-                                     "' is " + u.dimension->describe());
-            u.dimension = want;
-        }
-    }
-
-    double value_of(const GiNaC::ex& e, const SourcePos& pos, const std::string& what) {
-        GiNaC::ex v = GiNaC::evalf(e.subs(model_.parameter_values()));
-        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-            throw InputError(pos, what + " must be a real constant of the parameters, got " + to_string(e));
-        double d = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-        if (!std::isfinite(d)) throw InputError(pos, what + " is not finite at the parameters' values");
-        return d;
-    }
-
-    bool depends_on_state(const GiNaC::ex& e) const {
-        for (const auto& c : model_.coordinates)
-            if (e.has(c.q) || e.has(c.dq) || e.has(c.ddq)) return true;
-        for (const auto& u : model_.inputs)
-            if (e.has(u.symbol)) return true;
-        return false;
-    }
-
-    void validate_physics() {
-        for (const auto& p : model_.parameters) {
-            bool mass = p.dimension == Dimension::mass();
-            if ((mass || p.dimension == Dimension::length()) && !(p.value > 0))
-                throw InputError(p.pos, "parameter '" + p.name + "' is a " + (mass ? "mass" : "length") +
-                                            " and must be positive, got " + toml_access::format_double(p.value));
-        }
-        for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
-            const Body& b = model_.bodies[i];
-            const toml::table& t = *body_tables_[i];
-            std::string ctx = "body '" + b.name + "'";
-            if (b.has_mass) {
-                SourcePos pos = doc_.pos_of(t, "mass");
-                if (depends_on_state(b.mass)) throw InputError(pos, ctx + " mass must not depend on the state");
-                double m = value_of(b.mass, pos, ctx + " mass");
-                if (!(m > 0)) throw InputError(pos, ctx + " mass must be positive, got " + toml_access::format_double(m));
-            }
-            if (b.rotation == Body::Rotation::scalar) {
-                SourcePos pos = doc_.pos_of(*t.get_as<toml::table>("rotation"), "inertia");
-                if (depends_on_state(b.axis_inertia)) throw InputError(pos, ctx + " moment of inertia must not depend on the state");
-                double I = value_of(b.axis_inertia, pos, ctx + " moment of inertia");
-                if (!(I >= 0)) throw InputError(pos, ctx + " moment of inertia must not be negative, got " + toml_access::format_double(I));
-            }
-            if (b.rotation == Body::Rotation::tensor) validate_inertia_tensor(b, doc_.pos_of(t, "inertia"), ctx);
-        }
-        for (std::size_t i = 0; i < model_.bodies.size() && model_.tree_form; ++i) {
-            const Body& b = model_.bodies[i];
-            const toml::table& t = *body_tables_[i];
-            auto constant = [&](const std::array<GiNaC::ex, 3>& v, const SourcePos& pos, const std::string& what) {
-                for (const auto& x : v)
-                    if (depends_on_state(x)) throw InputError(pos, "body '" + b.name + "' " + what + " must not depend on the state");
-            };
-            if (const toml::table* o = t.get_as<toml::table>("origin")) {
-                constant(b.origin_xyz, doc_.pos_of(*o, "xyz"), "origin xyz");
-                constant(b.origin_rpy, doc_.pos_of(*o, "rpy"), "origin rpy");
-            }
-            constant(b.com, doc_.pos_of(t, "com"), "com");
-        }
-        // Dissipation only removes energy: a Rayleigh function that adds some is a modelling error.
-        if (!model_.dissipation.is_zero()) {
-            DissipationPower power = dissipation_power(model_, dissipation_samples);
-            if (!power.passed)
-                throw InputError(model_.dissipation_pos, "the dissipation function adds energy: its forces -dR/ddq have power Qd.dq > 0 " +
-                                                             power.where + " (R must be non-negative definite in the velocities, e.g. b*dq^2/2)");
-        }
-        // A coordinate that no expression mentions leaves a zero row in M (tree form: every
-        // coordinate has its joint, checked while reading).
-        for (std::size_t i = 0; i < model_.coordinates.size() && !model_.tree_form; ++i) {
-            const Coordinate& c = model_.coordinates[i];
-            bool used = false;
-            auto uses = [&](const GiNaC::ex& e) { return e.has(c.q) || e.has(c.dq); };
-            for (const Body& b : model_.bodies) {
-                for (const auto& x : b.position) used = used || uses(x);
-                used = used || uses(b.rate) || uses(b.potential);
-                for (const auto& r : b.orientation) used = used || uses(r.angle);
-            }
-            if (!used) throw InputError(c.pos, "coordinate '" + c.name + "' appears in no position, rate or orientation: the model cannot move it");
-        }
-    }
-
-    void validate_inertia_tensor(const Body& b, const SourcePos& pos, const std::string& ctx) {
-        Eigen::Matrix3d J;
-        for (unsigned i = 0; i < 3; ++i)
-            for (unsigned j = 0; j < 3; ++j) {
-                if (depends_on_state(b.inertia(i, j))) throw InputError(pos, ctx + " inertia must not depend on the state");
-                J(i, j) = value_of(b.inertia(i, j), pos, ctx + " inertia entry");
-            }
-        if ((J - J.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + J.cwiseAbs().maxCoeff()))
-            throw InputError(pos, ctx + " inertia tensor must be symmetric");
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(J);
-        Eigen::Vector3d k = eig.eigenvalues();  // ascending
-        double scale = std::max(1e-300, k.cwiseAbs().maxCoeff());
-        if (k(0) < -1e-12 * scale)
-            throw InputError(pos, ctx + " inertia tensor is not positive semi-definite (principal moment " + toml_access::format_double(k(0)) + ")");
-        // Principal moments of a real body obey the triangle inequality: k0 + k1 >= k2.
-        if (k(0) + k(1) < k(2) * (1 - 1e-9))
-            throw InputError(pos, ctx + " inertia tensor breaks the triangle inequality (principal moments " +
-                                      toml_access::format_double(k(0)) + ", " + toml_access::format_double(k(1)) + ", " +
-                                      toml_access::format_double(k(2)) + "): no rigid body has it");
-    }
-
-    static std::string to_string(const GiNaC::ex& e) {
-        std::ostringstream s;
-        s << e;
-        return s.str();
-    }
+    bool depends_on_state(const GiNaC::ex& e) const { return derive::depends_on_state(model_, e); }
 
     toml_access::Document doc_;
     Model model_;

@@ -14,6 +14,13 @@
 
 namespace derive {
 
+/// Where a vector of three values was written: the whole (its key) and each component. Readers
+/// fill these so that validate() (validate.hpp) can point at the value it refuses.
+struct Positions3 {
+    SourcePos at;
+    std::array<SourcePos, 3> entry;
+};
+
 /// A generalized coordinate q_i with its velocity and acceleration symbols.
 /// In expressions they are written NAME, dNAME and ddNAME. Every symbol of a model is real
 /// (GiNaC::realsymbol): d|x|/dx is then x/|x|, with no conjugate() the generated C++ lacks.
@@ -22,6 +29,7 @@ struct Coordinate {
     std::string name, unit, description;
     GiNaC::realsymbol q, dq, ddq;
     SourcePos pos;  // of its declaration
+    SourcePos unit_pos;  // of its unit (when given)
     std::optional<Dimension> dimension;  // of `unit`; none when a world-form file gives no unit
     // Dissipation on this coordinate, constants of the parameters: viscous damping
     // b (Q = −b q̇) and Coulomb friction Fc smoothed over the velocity ε
@@ -51,12 +59,14 @@ struct Input {
     std::vector<GiNaC::ex> generalized_force;    // f_k [nq], filled for both forms
     std::vector<SourcePos> generalized_force_pos;  // of each entry (mapped inputs)
     SourcePos pos;                               // of its name
+    SourcePos unit_pos;                          // of its unit (when given)
 };
 
 /// One factor of an orientation: a rotation by `angle` about the body's current `axis`.
 struct ElementaryRotation {
     char axis = 'z';  // 'x', 'y' or 'z'
     GiNaC::ex angle;
+    SourcePos angle_pos;
 };
 
 /// The joint of a tree-form body: how its frame moves relative to the joint frame.
@@ -67,6 +77,8 @@ struct Joint {
     std::size_t coordinate = 0;              // index into Model::coordinates (not for fixed)
     std::vector<std::pair<std::string, GiNaC::ex>> limits;  // lower, upper, velocity, effort: data only
     SourcePos pos;
+    Positions3 axis_pos;
+    std::vector<SourcePos> limit_pos;  // of each entry of `limits`
 };
 
 /// A rigid body. Translational energy needs `mass` and `position` (of the centre of mass);
@@ -95,6 +107,13 @@ struct Body {
     std::array<GiNaC::ex, 3> origin_xyz{0, 0, 0}, origin_rpy{0, 0, 0};
     std::array<GiNaC::ex, 3> com{0, 0, 0};
     GiNaC::matrix world_rotation{3, 3};  // world from body, filled by world_form() (tree.hpp)
+
+    // Where each value was written, for the messages of validate(); a value the file does not
+    // give (a default) has an empty position.
+    SourcePos mass_pos, axis_inertia_pos, rate_pos, potential_pos;
+    Positions3 position_pos, origin_xyz_pos, origin_rpy_pos, com_pos;
+    SourcePos inertia_pos;                                   // the tensor as a whole
+    std::array<std::array<SourcePos, 3>, 3> inertia_entry_pos;  // each entry
 };
 
 struct Model {
@@ -108,7 +127,8 @@ struct Model {
     bool has_gravity = false;
     std::array<GiNaC::ex, 3> gravity{0, 0, 0};  // gravity vector in world axes
     GiNaC::ex dissipation = 0;                  // Rayleigh dissipation function R(q, q̇): Q = −∂R/∂q̇
-    SourcePos dissipation_pos;
+    SourcePos dissipation_pos, potential_pos;
+    Positions3 gravity_pos;
 
     std::size_t nq() const { return coordinates.size(); }
     std::size_t nu() const { return inputs.size(); }
