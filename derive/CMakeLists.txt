@@ -26,7 +26,7 @@ target_link_libraries(derive_symbolic PUBLIC PkgConfig::GINAC PkgConfig::CLN)
 derive_layer(model DEPENDS symbolic SOURCES dimensions.cpp generalized_forces.cpp model.cpp units.cpp validate.cpp)
 target_link_libraries(derive_model PUBLIC PkgConfig::UDUNITS PRIVATE Eigen3::Eigen)
 
-derive_layer(io DEPENDS model SOURCES load_model.cpp model_file.cpp paper.cpp toml_access.cpp urdf_import.cpp xml_scan.cpp)
+derive_layer(io DEPENDS model SOURCES load_model.cpp model_file.cpp model_file_writer.cpp paper.cpp robot_model.cpp toml_access.cpp urdf_import.cpp xml_scan.cpp)
 target_link_libraries(derive_io PUBLIC tomlplusplus::tomlplusplus PkgConfig::URDFDOM PRIVATE Eigen3::Eigen)
 
 derive_layer(mechanics DEPENDS model SOURCES kinematics.cpp mechanics.cpp tree.cpp)

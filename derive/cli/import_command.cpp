@@ -5,6 +5,7 @@
 #include "base/output_files.hpp"
 #include "cli/commands.hpp"
 #include "io/model_file.hpp"
+#include "io/model_file_writer.hpp"
 #include "io/urdf_import.hpp"
 
 namespace derive {
@@ -12,10 +13,12 @@ namespace derive {
 int run_import(const CommonOptions&, const ImportOptions& options) {
     UrdfImport imported = import_urdf_file(options.urdf, options.name);
     for (const Diagnostic& w : imported.diagnostics) std::cerr << w.str() << "\n";
-    // The model reader accepts what it writes (the importer checks everything the reader
-    // checks, at the URDF's lines): read it once more, so that no invalid file is ever written.
-    load_model_text(imported.model_toml, options.output);
-    write_files_atomically({{options.output, imported.model_toml}});
+    const std::string text = write_model_file(imported.robot);
+    // The model reader accepts what is written (the importer and the model builder check
+    // everything the reader checks, at the URDF's lines and columns): read it once more, so
+    // that no invalid file is ever written.
+    load_model_text(text, options.output);
+    write_files_atomically({{options.output, text}});
     std::printf("%s: model %s, %zu coordinates, %zu bodies, %zu parameters\n", options.output.c_str(), imported.model_name.c_str(),
                 imported.coordinates, imported.bodies, imported.parameters);
     std::printf("names (URDF -> model file):\n");

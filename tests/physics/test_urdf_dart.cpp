@@ -18,6 +18,7 @@
 #include "mujoco_urdf.hpp"
 #include "test_support.hpp"
 #include "urdf_reference.hpp"
+#include "io/model_file_writer.hpp"
 #include "io/urdf_import.hpp"
 #include "wam.hpp"
 
@@ -97,7 +98,7 @@ double rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).
 TEST_CASE("DART, MuJoCo and the imported model file agree on the KR5 and the WAM") {
     for (const std::string& path : {std::string(kr5_path), std::string(wam_path), test_support::source_path("tests/data/urdf/features.urdf")}) {
         derive::UrdfImport imported = derive::import_urdf_file(path);
-        urdf_reference::Tree tree = urdf_reference::read(imported.model_toml);
+        urdf_reference::Tree tree = urdf_reference::read(derive::write_model_file(imported.robot));
         DartRobot dart(path, urdf_joints(imported));
         validation::MujocoUrdf mj(path, urdf_joints(imported));
         const auto n = static_cast<Eigen::Index>(tree.coordinates.size());

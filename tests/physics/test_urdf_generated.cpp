@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 #include "urdf_reference.hpp"
 #include "urdf_features.hpp"
+#include "io/model_file_writer.hpp"
 #include "io/urdf_import.hpp"
 #include "wam.hpp"
 
@@ -38,7 +39,7 @@ Errors compare(const std::string& path, int states, unsigned seed) {
     for (const auto& n : imported.names)
         if (n.kind == "joint") joints.push_back(n.from);
     validation::MujocoUrdf mj(path, joints);
-    urdf_reference::Tree tree = urdf_reference::read(imported.model_toml);
+    urdf_reference::Tree tree = urdf_reference::read(derive::write_model_file(imported.robot));
     constexpr int n = Api::nq;
     REQUIRE(mj.nv() == n);
     for (int i = 0; i < n; ++i) CHECK(Api::coordinate_name(i) == tree.coordinates[static_cast<std::size_t>(i)]);

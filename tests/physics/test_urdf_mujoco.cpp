@@ -11,6 +11,7 @@
 #include "mujoco_urdf.hpp"
 #include "test_support.hpp"
 #include "urdf_reference.hpp"
+#include "io/model_file_writer.hpp"
 #include "io/urdf_import.hpp"
 
 namespace {
@@ -33,7 +34,7 @@ struct Errors {
 /// `text`, read numerically, relative to the largest entry of M and of h at each state.
 Errors reference_vs_mujoco(const std::string& path, const std::string& text, int states, unsigned seed) {
     derive::UrdfImport imported = derive::import_urdf_text(text, path);
-    urdf_reference::Tree tree = urdf_reference::read(imported.model_toml);
+    urdf_reference::Tree tree = urdf_reference::read(derive::write_model_file(imported.robot));
     validation::MujocoUrdf mj(path, urdf_joints(imported));
     const int n = mj.nv();
     REQUIRE(n == static_cast<int>(tree.coordinates.size()));

@@ -16,8 +16,9 @@ struct LoadedModel {
 };
 
 /// Reads and validates the model at `path`: a URDF file (by its extension) or a model file.
-/// Every problem is an InputError that names the file, line and column; messages about an
-/// imported URDF point at its lines.
+/// Every problem is an InputError that names the file, line and column; a URDF robot's model
+/// is built from its description (robot_model.hpp), so its messages point at URDF lines and
+/// columns.
 LoadedModel load_model(const std::string& path);
 
 /// The model alone, for callers that do not report warnings (tests, tools).

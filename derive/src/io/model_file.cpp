@@ -136,11 +136,7 @@ private:
         }
         // Inputs keep the file's order, as coordinates do: u is a vector of the generated API.
 
-        for (auto& c : model_.coordinates) c.q = GiNaC::realsymbol(c.name);
-        for (auto& c : model_.coordinates) c.dq = GiNaC::realsymbol("d" + c.name);
-        for (auto& c : model_.coordinates) c.ddq = GiNaC::realsymbol("dd" + c.name);
-        for (auto& p : model_.parameters) p.symbol = GiNaC::realsymbol(p.name);
-        for (auto& u : model_.inputs) u.symbol = GiNaC::realsymbol(u.name);
+        create_symbols(model_);
     }
 
     // What may appear where: positions, orientation angles, potentials and gravity
@@ -438,24 +434,15 @@ private:
             Coordinate& c = model_.coordinates[i];
             const toml::table& t = *coordinate_tables_[i];
             std::string ctx = "coordinate '" + c.name + "'";
-            auto constant = [&](const char* key, GiNaC::ex& value, SourcePos& pos, bool positive) {
+            // Their values are checked by validate(), with the model's other constants.
+            auto constant = [&](const char* key, GiNaC::ex& value, SourcePos& pos) {
                 if (!t.contains(key)) return;
                 pos = doc_.pos_of(t, key);
                 value = expression(t, key, ctx);
-                if (depends_on_state(value))
-                    throw InputError(pos, ctx + " '" + key + "' must be a constant of the parameters, not depend on the state "
-                                          "or the inputs (a state-dependent dissipation is a Rayleigh function: 'dissipation')");
-                double v = value_of(value, pos, ctx + " '" + key + "'");
-                if (positive && !(v > 0))
-                    throw InputError(pos, ctx + " '" + key + "' must be positive (the velocity over which Coulomb friction "
-                                          "changes sign), got " + toml_access::format_double(v));
-                if (!positive && !(v >= 0))
-                    throw InputError(pos, ctx + " '" + key + "' must not be negative (it would add energy), got " +
-                                          toml_access::format_double(v));
             };
-            constant("damping", c.damping, c.damping_pos, false);
-            constant("coulomb", c.coulomb, c.coulomb_pos, false);
-            constant("coulomb_smoothing", c.coulomb_smoothing, c.coulomb_smoothing_pos, true);
+            constant("damping", c.damping, c.damping_pos);
+            constant("coulomb", c.coulomb, c.coulomb_pos);
+            constant("coulomb_smoothing", c.coulomb_smoothing, c.coulomb_smoothing_pos);
             if (t.contains("coulomb") && !t.contains("coulomb_smoothing"))
                 throw InputError(c.coulomb_pos, ctx + " gives 'coulomb' without 'coulomb_smoothing': Coulomb friction is "
                                                 "smoothed as Fc*v/sqrt(v^2 + eps^2), give the velocity eps");

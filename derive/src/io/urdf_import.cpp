@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -23,6 +22,7 @@
 #include "base/diagnostics.hpp"
 #include "base/identifiers.hpp"
 #include "base/input_file.hpp"
+#include "io/model_file_writer.hpp"
 #include "io/xml_scan.hpp"
 
 namespace derive {
@@ -46,36 +46,6 @@ public:
 };
 
 // ---------------------------------------------------------------------------------------
-// Text helpers for the model file.
-
-/// The shortest decimal text that reads back as exactly `v` (a TOML float).
-std::string number(double v) {
-    if (v == 0) return "0.0";  // also -0
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    std::string s(buf, r.ptr);
-    if (s.find_first_of(".e") == std::string::npos) s += ".0";
-    return s;
-}
-
-/// A TOML basic string.
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += static_cast<char>(c);
-        } else if (c < 0x20 || c == 0x7F) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04X", c);
-            out += buf;
-        } else {
-            out += static_cast<char>(c);
-        }
-    }
-    return out + "\"";
-}
-
 
 /// A number as the text urdfdom and TinyXML read it: space-separated, C locale.
 bool parse_triple(const std::string& text, std::array<double, 3>& out) {
@@ -86,44 +56,6 @@ bool parse_triple(const std::string& text, std::array<double, 3>& out) {
     std::string rest;
     return !(in >> rest);
 }
-
-/// Text that remembers, for each of its lines, the line of the URDF it came from (0: none),
-/// so that a message about the model file can point into the URDF.
-class SourcedText {
-public:
-    /// The stream for text from URDF line `urdf_line`; a line belongs to the call that ends it.
-    std::ostringstream& at(int urdf_line) {
-        flush();
-        line_ = urdf_line;
-        return pending_;
-    }
-    void append(SourcedText& other) {
-        flush();
-        other.flush();
-        text_ += other.text_;
-        lines_.insert(lines_.end(), other.lines_.begin(), other.lines_.end());
-    }
-    std::string text() {
-        flush();
-        return text_;
-    }
-    std::vector<int> lines() {
-        flush();
-        return lines_;
-    }
-
-private:
-    void flush() {
-        std::string t = pending_.str();
-        pending_.str("");
-        text_ += t;
-        lines_.insert(lines_.end(), static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')), line_);
-    }
-    std::ostringstream pending_;
-    std::string text_;
-    std::vector<int> lines_;
-    int line_ = 0;
-};
 
 // ---------------------------------------------------------------------------------------
 
@@ -142,13 +74,6 @@ struct JointInfo {
     bool moving = false;
 };
 
-struct Param {
-    std::string name;
-    double value;
-    std::string unit, description;
-    int line;  // in the URDF
-};
-
 class Importer {
 public:
     Importer(const std::string& text, std::string file, std::string name_override)
@@ -164,7 +89,7 @@ public:
         check_joints();
         check_links();
         assign_names();
-        emit();
+        describe();
         return std::move(result_);
     }
 
@@ -325,8 +250,8 @@ private:
             // <dynamics damping> is viscous damping as it is; friction is URDF's hard ±f, which
             // the model smooths (say so once).
             if (const auto& d = info.joint->dynamics; d && d->friction != 0 && info.moving)
-                warn(e.child("dynamics"), joint_what(j) + ": friction " + number(d->friction) + " becomes Coulomb friction smoothed over " +
-                                              number(urdf_coulomb_smoothing) + (info.joint->type == urdf::Joint::PRISMATIC ? " m/s" : " rad/s") +
+                warn(e.child("dynamics"), joint_what(j) + ": friction " + toml_number(d->friction) + " becomes Coulomb friction smoothed over " +
+                                              toml_number(urdf_coulomb_smoothing) + (info.joint->type == urdf::Joint::PRISMATIC ? " m/s" : " rad/s") +
                                               " (parameter eps_" + urdf_identifier(j, "j") + " of the model; URDF's is a hard step)");
         }
         std::size_t moving = 0;
@@ -345,7 +270,7 @@ private:
             const XmlElement* mass_xml = ix ? ix->child("mass") : nullptr;
             const XmlElement* inertia_xml = ix ? ix->child("inertia") : nullptr;
             if (!std::isfinite(in->mass) || in->mass < 0)
-                throw InputError(pos(mass_xml ? mass_xml : ix), link_what(l) + " has mass " + number(in->mass) + ": a mass must not be negative");
+                throw InputError(pos(mass_xml ? mass_xml : ix), link_what(l) + " has mass " + toml_number(in->mass) + ": a mass must not be negative");
             Eigen::Matrix3d I = urdf_inertia(*in);
             if (!I.allFinite()) throw InputError(pos(inertia_xml ? inertia_xml : ix), link_what(l) + " inertia is not finite");
             Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
@@ -354,10 +279,10 @@ private:
             // The model reader's tolerances, so that whatever passes here passes there too.
             if (k(0) < -1e-12 * scale)
                 throw InputError(pos(inertia_xml), link_what(l) + " inertia is not positive semi-definite (principal moments " +
-                                                       number(k(0)) + ", " + number(k(1)) + ", " + number(k(2)) + ")");
+                                                       toml_number(k(0)) + ", " + toml_number(k(1)) + ", " + toml_number(k(2)) + ")");
             if (k(0) + k(1) < k(2) * (1 - 1e-9))
                 throw InputError(pos(inertia_xml), link_what(l) + " inertia breaks the triangle inequality (principal moments " +
-                                                       number(k(0)) + ", " + number(k(1)) + ", " + number(k(2)) + "): no rigid body has it");
+                                                       toml_number(k(0)) + ", " + toml_number(k(1)) + ", " + toml_number(k(2)) + "): no rigid body has it");
             if (in->mass == 0 && k(2) > 0)
                 throw InputError(pos(mass_xml ? mass_xml : ix), link_what(l) + " has mass 0 but a nonzero inertia: give it its mass, "
                                                                                 "or drop <inertial> for a massless link");
@@ -438,129 +363,126 @@ private:
         result_.names.push_back({"link", root_, "world"});
     }
 
-    /// The expression for a number of `unit`: a literal 0, or a parameter (signed offsets
-    /// as "-name": a parameter in m or kg must be positive).
-    std::string value(double v, const std::string& name, const std::string& unit, const std::string& description,
-                      const XmlElement* where) {
-        if (v == 0) return "\"0\"";
+    SourcePos attribute_pos(const XmlElement* e, const std::string& key) const {
+        if (!e) return {file_, 0, 0};
+        auto [line, column] = e->attribute_position(key);
+        return {file_, line, column};
+    }
+
+    /// The value of a number of `unit`: a literal 0, or a parameter (signed offsets as "-name":
+    /// a parameter in m or kg must be positive), at the URDF attribute `where`.
+    RobotValue value(double v, const std::string& name, const std::string& unit, const std::string& description, const SourcePos& where,
+                     const XmlElement* element) {
+        if (v == 0) return {"0", where};
         bool negate = v < 0 && (unit == "m" || unit == "kg");
-        claim(name, "the parameter " + name + " (" + description + ")", where);
-        params_.back().second.push_back({name, negate ? -v : v, unit,
-                                         description + (negate ? " (URDF " + number(v) + ", written -" + name + ")" : ""),
-                                         where ? where->line : 0});
+        claim(name, "the parameter " + name + " (" + description + ")", element);
+        robot_.parameters.back().parameters.push_back(
+            {name, negate ? -v : v, unit, description + (negate ? " (URDF " + toml_number(v) + ", written -" + name + ")" : ""), where});
         ++result_.parameters;
-        return negate ? "\"-" + name + "\"" : "\"" + name + "\"";
+        return {negate ? "-" + name : name, where};
     }
 
-    static std::string axis_component(double v) {
-        if (v == 0) return "\"0\"";
-        if (v == 1) return "\"1\"";
-        if (v == -1) return "\"-1\"";
-        return number(v);  // a TOML float: the exact double, which the reader takes as it is
-    }
-
-    void emit_body(const std::string& l, SourcedText& b) {
+    void describe_body(const std::string& l) {
         const LinkInfo& info = links_[l];
         const JointInfo& joint = joints_[info.parent_joint];
         const urdf::Joint& J = *joint.joint;
         const std::string& jid = joint.id;
         const std::string jname = "joint " + printable(J.name);
         static const char* types[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
-        const int link_line = info.xml->line, joint_line = joint.xml->line;
-        b.at(link_line) << "\n# link " << printable(l) << " (line " << info.xml->line << "), child of joint " << printable(J.name) << " ("
-          << types[J.type] << ", line " << joint.xml->line << ")\n";
-        b.at(link_line) << "[[bodies]]\nname = " << quoted(info.id) << "\n";
-        b.at(joint_line) << "parent = " << quoted(links_[J.parent_link_name].id) << "\n";
+        RobotBody b;
+        b.name = info.id;
+        b.parent = links_[J.parent_link_name].id;
+        b.link = printable(l);
+        b.joint = printable(J.name);
+        b.urdf_type = types[J.type];
+        b.pos = pos(info.xml);
+        b.joint_pos = pos(joint.xml);
 
-        params_.push_back({"# " + jname + " (" + types[J.type] + "), line " + std::to_string(joint.xml->line), {}});
-        b.at(joint_line) << "joint = { type = \"" << (J.type == urdf::Joint::FIXED ? "fixed" : J.type == urdf::Joint::PRISMATIC ? "prismatic" : "revolute")
-          << "\"";
+        robot_.parameters.push_back({"# " + jname + " (" + types[J.type] + "), line " + std::to_string(joint.xml->line), {}});
+        b.type = J.type == urdf::Joint::FIXED ? RobotBody::Type::fixed : J.type == urdf::Joint::PRISMATIC ? RobotBody::Type::prismatic : RobotBody::Type::revolute;
         if (joint.moving) {
             double n = std::sqrt(J.axis.x * J.axis.x + J.axis.y * J.axis.y + J.axis.z * J.axis.z);
-            std::array<double, 3> a = {J.axis.x / n, J.axis.y / n, J.axis.z / n};
             // Normalizing (0, 0, 2) must give exactly (0, 0, 1): it does, x/|x| is exact for one nonzero.
-            b.at(joint_line) << ", axis = [" << axis_component(a[0]) << ", " << axis_component(a[1]) << ", " << axis_component(a[2])
-              << "], coordinate = " << quoted(jid);
+            b.axis = {J.axis.x / n, J.axis.y / n, J.axis.z / n};
+            const XmlElement* ax = joint.xml->child("axis");
+            b.axis_pos = ax ? attribute_pos(ax, "xyz") : pos(joint.xml);
+            b.coordinate = jid;
             if (J.limits) {
                 const urdf::JointLimits& L = *J.limits;
-                b.at(joint_line) << ", limit = { ";
-                if (J.type != urdf::Joint::CONTINUOUS) b.at(joint_line) << "lower = " << number(L.lower) << ", upper = " << number(L.upper) << ", ";
-                b.at(joint_line) << "velocity = " << number(L.velocity) << ", effort = " << number(L.effort) << " }";
+                const XmlElement* lx = joint.xml->child("limit");
+                if (J.type != urdf::Joint::CONTINUOUS) b.limits = {{"lower", L.lower}, {"upper", L.upper}};
+                b.limits.emplace_back("velocity", L.velocity);
+                b.limits.emplace_back("effort", L.effort);
+                for (const auto& [key, v] : b.limits) b.limit_pos.push_back(lx ? attribute_pos(lx, key) : pos(joint.xml));
             }
+            if (J.safety)
+                b.safety = std::array<double, 4>{J.safety->soft_lower_limit, J.safety->soft_upper_limit, J.safety->k_position, J.safety->k_velocity};
         }
-        b.at(joint_line) << " }\n";
-        if (joint.moving && J.safety)
-            b.at(joint_line) << "# safety_controller (data, not dynamics): soft_lower_limit " << number(J.safety->soft_lower_limit)
-              << ", soft_upper_limit " << number(J.safety->soft_upper_limit) << ", k_position " << number(J.safety->k_position)
-              << ", k_velocity " << number(J.safety->k_velocity) << "\n";
         if (joint.moving && J.dynamics && (J.dynamics->damping != 0 || J.dynamics->friction != 0)) {
             // <dynamics damping friction>: the coordinate's viscous damping and smoothed Coulomb friction.
             const bool prismatic = J.type == urdf::Joint::PRISMATIC;
             const XmlElement* dx = joint.xml->child("dynamics");
-            std::string keys;
+            Dissipation& d = dissipation_[jid];
             if (J.dynamics->damping != 0)
-                keys += ", damping = " + value(J.dynamics->damping, "b_" + jid, prismatic ? "N*s/m" : "N*m*s/rad",
-                                               jname + " viscous damping (<dynamics damping>)", dx);
+                d.damping = value(J.dynamics->damping, "b_" + jid, prismatic ? "N*s/m" : "N*m*s/rad", jname + " viscous damping (<dynamics damping>)",
+                                  attribute_pos(dx, "damping"), dx);
             if (J.dynamics->friction != 0) {
-                keys += ", coulomb = " + value(J.dynamics->friction, "fc_" + jid, prismatic ? "N" : "N*m",
-                                               jname + " Coulomb friction (<dynamics friction>)", dx);
-                keys += ", coulomb_smoothing = " + value(urdf_coulomb_smoothing, "eps_" + jid, prismatic ? "m/s" : "rad/s",
-                                                         jname + " velocity over which its friction changes sign (not in URDF: assumed)", dx);
+                d.coulomb = value(J.dynamics->friction, "fc_" + jid, prismatic ? "N" : "N*m", jname + " Coulomb friction (<dynamics friction>)",
+                                  attribute_pos(dx, "friction"), dx);
+                // Not in the URDF: the friction it smooths stands for it.
+                d.coulomb_smoothing = value(urdf_coulomb_smoothing, "eps_" + jid, prismatic ? "m/s" : "rad/s",
+                                            jname + " velocity over which its friction changes sign (not in URDF: assumed)", attribute_pos(dx, "friction"), dx);
             }
-            dissipation_keys_[jid] = keys;
         }
 
         const urdf::Pose& o = J.parent_to_joint_origin_transform;
         std::array<double, 3> rpy = origin_rpy(joint.xml->child("origin"), o.rotation);
         const XmlElement* ox = joint.xml->child("origin");
-        std::array<std::string, 3> xyz = {value(o.position.x, "x_" + jid, "m", jname + " origin x", ox),
-                                          value(o.position.y, "y_" + jid, "m", jname + " origin y", ox),
-                                          value(o.position.z, "z_" + jid, "m", jname + " origin z", ox)};
-        std::array<std::string, 3> angles = {value(rpy[0], "roll_" + jid, "rad", jname + " origin roll (about x)", ox),
-                                             value(rpy[1], "pitch_" + jid, "rad", jname + " origin pitch (about y)", ox),
-                                             value(rpy[2], "yaw_" + jid, "rad", jname + " origin yaw (about z)", ox)};
-        if (xyz != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""} || angles != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""})
-            b.at(ox ? ox->line : joint_line) << "origin = { xyz = [" << xyz[0] << ", " << xyz[1] << ", " << xyz[2] << "], rpy = [" << angles[0] << ", " << angles[1]
-              << ", " << angles[2] << "] }\n";
+        b.origin_pos = ox ? pos(ox) : pos(joint.xml);
+        const SourcePos xyz_at = attribute_pos(ox, "xyz"), rpy_at = attribute_pos(ox, "rpy");
+        b.xyz = {value(o.position.x, "x_" + jid, "m", jname + " origin x", xyz_at, ox), value(o.position.y, "y_" + jid, "m", jname + " origin y", xyz_at, ox),
+                 value(o.position.z, "z_" + jid, "m", jname + " origin z", xyz_at, ox)};
+        b.rpy = {value(rpy[0], "roll_" + jid, "rad", jname + " origin roll (about x)", rpy_at, ox),
+                 value(rpy[1], "pitch_" + jid, "rad", jname + " origin pitch (about y)", rpy_at, ox),
+                 value(rpy[2], "yaw_" + jid, "rad", jname + " origin yaw (about z)", rpy_at, ox)};
 
         const urdf::InertialSharedPtr& in = info.link->inertial;
         if (in && in->mass > 0) {
             const std::string id = info.id, lname = "link " + printable(l);
-            params_.push_back({"# " + lname + ", line " + std::to_string(info.xml->line), {}});
+            robot_.parameters.push_back({"# " + lname + ", line " + std::to_string(info.xml->line), {}});
             const XmlElement* ix = info.xml->child("inertial");
-            const int inertial_line = ix ? ix->line : link_line;
-            b.at(inertial_line) << "mass = " << value(in->mass, "m_" + id, "kg", lname + " mass", ix) << "\n";
-            std::array<std::string, 3> com = {value(in->origin.position.x, "cx_" + id, "m", lname + " centre of mass x", ix),
-                                              value(in->origin.position.y, "cy_" + id, "m", lname + " centre of mass y", ix),
-                                              value(in->origin.position.z, "cz_" + id, "m", lname + " centre of mass z", ix)};
-            if (com != std::array<std::string, 3>{"\"0\"", "\"0\"", "\"0\""})
-                b.at(inertial_line) << "com = [" << com[0] << ", " << com[1] << ", " << com[2] << "]\n";
+            const XmlElement* mx = ix ? ix->child("mass") : nullptr;
+            const XmlElement* cx = ix ? ix->child("origin") : nullptr;
+            const XmlElement* tx = ix ? ix->child("inertia") : nullptr;
+            b.has_mass = true;
+            b.inertial_pos = tx ? pos(tx) : pos(ix);
+            b.mass = value(in->mass, "m_" + id, "kg", lname + " mass", mx ? attribute_pos(mx, "value") : pos(ix), ix);
+            const SourcePos com_at = cx ? attribute_pos(cx, "xyz") : pos(ix);
+            b.com = {value(in->origin.position.x, "cx_" + id, "m", lname + " centre of mass x", com_at, ix),
+                     value(in->origin.position.y, "cy_" + id, "m", lname + " centre of mass y", com_at, ix),
+                     value(in->origin.position.z, "cz_" + id, "m", lname + " centre of mass z", com_at, ix)};
             Eigen::Matrix3d I = urdf_inertia(*in);
             const urdf::Rotation& r = in->origin.rotation;
-            bool rotated = !(r.x == 0 && r.y == 0 && r.z == 0);
-            if (rotated) {
-                // URDF gives the tensor in the <inertial><origin> frame; the model file wants link axes.
+            b.inertia_rotated = !(r.x == 0 && r.y == 0 && r.z == 0);
+            if (b.inertia_rotated) {
+                // URDF gives the tensor in the <inertial><origin> frame; the model wants link axes.
                 Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
                 I = R * I * R.transpose();
                 I = (0.5 * (I + I.transpose())).eval();
-                b.at(inertial_line) << "# inertia rotated into the link frame from the <inertial><origin rpy> frame\n";
             }
-            const std::string what = lname + " inertia " + (rotated ? "(rotated into link axes) " : "") + "about the centre of mass, ";
+            const std::string what = lname + " inertia " + (b.inertia_rotated ? "(rotated into link axes) " : "") + "about the centre of mass, ";
             static const char* axes = "xyz";
-            std::array<std::array<std::string, 3>, 3> e;
             for (int i = 0; i < 3; ++i)
                 for (int k = i; k < 3; ++k) {
                     std::string n = std::string("I") + axes[i] + axes[k];
-                    e[i][k] = e[k][i] = value(I(i, k), n + "_" + id, "kg*m^2", what + n, ix);
+                    std::string attribute = std::string("i") + axes[i] + axes[k];
+                    b.inertia[i][k] = b.inertia[k][i] =
+                        value(I(i, k), n + "_" + id, "kg*m^2", what + n, tx ? attribute_pos(tx, attribute) : pos(ix), ix);
                 }
-            if (e[0][0] != "\"0\"" || e[1][1] != "\"0\"" || e[2][2] != "\"0\"") {
-                b.at(inertial_line) << "inertia = [";
-                for (int i = 0; i < 3; ++i) b.at(inertial_line) << (i ? ", " : "") << "[" << e[i][0] << ", " << e[i][1] << ", " << e[i][2] << "]";
-                b.at(inertial_line) << "]\n";
-            }
         } else {
-            b.at(link_line) << "# massless: the URDF link " << (in ? "has mass 0" : "has no <inertial>") << "\n";
+            b.massless = in ? "has mass 0" : "has no <inertial>";
         }
+        robot_.bodies.push_back(std::move(b));
         ++result_.bodies;
     }
 
@@ -580,8 +502,14 @@ private:
         return rpy;
     }
 
-    void emit() {
-        SourcedText bodies;
+    void describe() {
+        robot_.file = file_;
+        robot_.file_name = printable(std::filesystem::path(file_).filename().string());
+        robot_.model_name = result_.model_name;
+        robot_.root_link = printable(root_);
+        robot_.robot_pos = pos(xml_);
+        robot_.names = result_.names;
+        if (const auto& in = links_[root_].link->inertial; in && in->mass > 0) robot_.root_mass = in->mass;
         // Parents before children, siblings in document order.
         std::vector<std::string> order;
         std::function<void(const std::string&)> visit = [&](const std::string& l) {
@@ -589,62 +517,34 @@ private:
             for (const std::string& j : links_[l].child_joints) visit(info_child(j));
         };
         visit(root_);
-        for (const std::string& l : order) emit_body(l, bodies);
+        for (const std::string& l : order) describe_body(l);
 
-        const std::string file_name = printable(std::filesystem::path(file_).filename().string());
-        SourcedText text;
-        std::ostringstream& out = text.at(0);
-        out << "# Imported from the URDF file " << quoted(file_name) << " by derive import.\n"
-            << "# Frames are URDF's: a body's frame is its parent's, moved by the joint origin (translation\n"
-            << "# xyz, then rotation Rz(yaw) Ry(pitch) Rx(roll)) and then by the joint's motion. The root\n"
-            << "# link '" << printable(root_) << "' is the world frame (welded; gravity along its -z). Every\n"
-            << "# number is a parameter with its unit, except zeros and the joint axes (normalized).\n"
-            << "# Inertias are about the centre of mass in link axes; where <inertial><origin rpy> is not\n"
-            << "# zero the URDF tensor was rotated into the link frame, so the I.. parameters are the\n"
-            << "# rotated entries.\n#\n# Names (URDF -> model file):\n";
-        for (const UrdfName& n : result_.names) {
-            if (n.kind == "robot") out << "#   robot " << printable(n.from) << " -> model " << n.to << "\n";
-            else if (n.kind == "joint") out << "#   joint " << printable(n.from) << " -> coordinate " << n.to << ", input tau_" << n.to << "\n";
-            else out << "#   link " << printable(n.from) << " -> " << (n.to == "world" ? "the world frame" : "body " + n.to) << "\n";
-        }
-        if (const auto& in = links_[root_].link->inertial; in && in->mass > 0)
-            out << "# The root link's inertial (mass " << number(in->mass) << ") is welded to the world: it never moves.\n";
-        text.at(xml_.line) << "\nname = " << quoted(result_.model_name) << "\n";
         std::string mapping;
         for (const UrdfName& n : result_.names)
             if (n.kind == "joint") mapping += (mapping.empty() ? "" : ", ") + (n.from == n.to ? n.to : printable(n.from) + " -> " + n.to);
-        text.at(xml_.line) << "description = "
-            << quoted("Imported from the URDF robot " + (model_->getName().empty() ? "(unnamed)" : "'" + printable(model_->getName()) + "'") + " (" + file_name +
-                      "); coordinates from its joints: " + mapping)
-            << "\n";
-        text.at(xml_.line) << "coordinates = [\n";
+        robot_.description = "Imported from the URDF robot " + (model_->getName().empty() ? "(unnamed)" : "'" + printable(model_->getName()) + "'") +
+                             " (" + robot_.file_name + "); coordinates from its joints: " + mapping;
         for (const std::string& j : joint_order_) {
             const JointInfo& info = joints_[j];
             if (!info.moving) continue;
             bool prismatic = info.joint->type == urdf::Joint::PRISMATIC;
-            text.at(info.xml->line) << "    { name = " << quoted(info.id) << ", unit = \"" << (prismatic ? "m" : "rad") << "\", description = "
-                << quoted("URDF joint " + printable(j) + " (" + (prismatic ? "prismatic" : info.joint->type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute") + ")")
-                << dissipation_keys_[info.id] << " },\n";
+            RobotCoordinate c;
+            c.name = info.id;
+            c.unit = prismatic ? "m" : "rad";
+            c.description = "URDF joint " + printable(j) + " (" +
+                            (prismatic ? "prismatic" : info.joint->type == urdf::Joint::CONTINUOUS ? "continuous" : "revolute") + ")";
+            c.pos = pos(info.xml);
+            if (auto it = dissipation_.find(info.id); it != dissipation_.end()) {
+                c.damping = it->second.damping;
+                c.coulomb = it->second.coulomb;
+                c.coulomb_smoothing = it->second.coulomb_smoothing;
+            }
+            robot_.coordinates.push_back(c);
+            robot_.inputs.push_back({"tau_" + info.id, info.id, prismatic ? "N" : "N*m",
+                                     std::string("generalized ") + (prismatic ? "force" : "torque") + " of URDF joint " + printable(j), pos(info.xml)});
         }
-        text.at(0) << "]\ngravity = [\"0\", \"0\", \"-g\"]\n\n[parameters]\n";
-        text.at(0) << "g = { value = 9.81, unit = \"m/s^2\", description = \"gravitational acceleration along -z of the world (URDF states none)\" }\n";
-        for (const auto& [comment, list] : params_) {
-            if (list.empty()) continue;
-            text.at(list.front().line) << comment << "\n";
-            for (const Param& p : list)
-                text.at(p.line) << p.name << " = { value = " << number(p.value) << ", unit = " << quoted(p.unit) << ", description = " << quoted(p.description)
-                    << " }\n";
-        }
-        for (const std::string& j : joint_order_) {
-            const JointInfo& info = joints_[j];
-            if (!info.moving) continue;
-            bool prismatic = info.joint->type == urdf::Joint::PRISMATIC;
-            text.at(info.xml->line) << "\n[[inputs]]\nname = " << quoted("tau_" + info.id) << "\ncoordinate = " << quoted(info.id) << "\nunit = \""
-                << (prismatic ? "N" : "N*m") << "\"\ndescription = " << quoted(std::string("generalized ") + (prismatic ? "force" : "torque") + " of URDF joint " + printable(j)) << "\n";
-        }
-        text.append(bodies);
-        result_.model_toml = text.text();
-        result_.source_lines = text.lines();
+        robot_.parameter_count = result_.parameters;
+        result_.robot = std::move(robot_);
     }
 
     const std::string& text_;
@@ -656,8 +556,11 @@ private:
     std::string root_;
     urdf::ModelInterfaceSharedPtr model_;
     std::map<std::string, std::string> claimed_;
-    std::vector<std::pair<std::string, std::vector<Param>>> params_;  // grouped by joint or link, in body order
-    std::map<std::string, std::string> dissipation_keys_;  // by coordinate: ", damping = ..., coulomb = ..." from <dynamics>
+    struct Dissipation {
+        RobotValue damping, coulomb, coulomb_smoothing;
+    };
+    std::map<std::string, Dissipation> dissipation_;  // by coordinate, from <dynamics>
+    RobotDescription robot_;
     UrdfImport result_;
 };
 

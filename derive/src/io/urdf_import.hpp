@@ -1,4 +1,4 @@
-// URDF (read with urdfdom) → a tree-form model file: the bridge from real robots' files.
+// URDF (read with urdfdom, positions from the XML scan) → a checked RobotDescription: the bridge from real robots' files.
 #pragma once
 
 #include <string>
@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "base/diagnostics.hpp"
+#include "io/robot_description.hpp"
 
 namespace derive {
 
@@ -13,34 +14,20 @@ namespace derive {
 /// model's smoothed Coulomb friction f v/√(v² + ε²), in rad/s or m/s: the parameter eps_<joint>.
 inline constexpr double urdf_coulomb_smoothing = 0.01;
 
-/// One renamed or mapped name: URDF's spelling, what it became, and of what kind
-/// ("robot", "joint", "link"); for a moving joint `to` is the coordinate (its input is
-/// tau_<coordinate>).
-struct UrdfName {
-    std::string kind, from, to;
-};
-
 struct UrdfImport {
-    std::string model_toml;  // a complete tree-form model file (see README, "Model files")
+    RobotDescription robot;  // build_model() (robot_model.hpp) makes the Model of it, write_model_file() the model file
     std::vector<std::pair<std::string, std::string>> name_mapping;  // URDF name → identifier
     std::vector<UrdfName> names;                                    // the same, with kinds, in document order
     std::vector<Diagnostic> diagnostics;  // warnings with their URDF positions, for the caller to print
     std::string model_name;             // the namespace of the generated code
-    std::vector<int> source_lines;      // for line k + 1 of model_toml, the URDF line it came from (0: none)
-
-    /// The URDF line a line of model_toml came from (0 when none or out of range), for
-    /// messages about the model that should point into the URDF.
-    int urdf_line(int toml_line) const {
-        return toml_line >= 1 && static_cast<std::size_t>(toml_line) <= source_lines.size() ? source_lines[static_cast<std::size_t>(toml_line - 1)] : 0;
-    }
     std::size_t coordinates = 0, bodies = 0, parameters = 0;
 };
 
-/// Reads the URDF at `path` and writes the equivalent model file. `name` overrides the
-/// model's name (empty: the robot's name made an identifier, or the file stem). Every
-/// problem is an InputError naming the file and, where known, the line.
+/// Reads and checks the URDF at `path` and describes the equivalent model. `name` overrides
+/// the model's name (empty: the robot's name made an identifier, or the file stem). Every
+/// problem is an InputError naming the file and, where known, the line and column.
 ///
-/// What the model file holds: the root link is the world (welded, as MuJoCo and Pinocchio
+/// What the description holds: the root link is the world (welded, as MuJoCo and Pinocchio
 /// do by default), every other link a body whose joint is the URDF joint that has it as
 /// child; moving joints (revolute, continuous, prismatic) become coordinates in the order
 /// the document declares them; zeros and unit axis components stay literal, every other

@@ -27,6 +27,7 @@ GiNaC::exmap Model::parameter_values() const {
 }
 
 namespace {
+
 // Expanded: a sum inside a product may carry either sign from process to process in GiNaC.
 std::string text(const GiNaC::ex& e) { return format_expression(GiNaC::expand(e)); }
 std::string text(const GiNaC::matrix& m) { return format_matrix(GiNaC::ex_to<GiNaC::matrix>(GiNaC::expand(m))); }
@@ -86,6 +87,14 @@ std::string Model::canonical_text() const {
     if (potential != 0) out << "potential " << text(potential) << "\n";
     if (has_gravity) out << "gravity " << text(gravity[0]) << ", " << text(gravity[1]) << ", " << text(gravity[2]) << "\n";
     return out.str();
+}
+
+void create_symbols(Model& model) {
+    for (auto& c : model.coordinates) c.q = GiNaC::realsymbol(c.name);
+    for (auto& c : model.coordinates) c.dq = GiNaC::realsymbol("d" + c.name);
+    for (auto& c : model.coordinates) c.ddq = GiNaC::realsymbol("dd" + c.name);
+    for (auto& p : model.parameters) p.symbol = GiNaC::realsymbol(p.name);
+    for (auto& u : model.inputs) u.symbol = GiNaC::realsymbol(u.name);
 }
 
 std::string content_hash(const std::string& text) {

@@ -142,6 +142,12 @@ struct Model {
     std::string canonical_text() const;
 };
 
+/// Creates every symbol of `model` in an order fixed by the model's meaning (coordinates q, dq,
+/// ddq as declared, then parameters and inputs in the model's order), never by a file's layout:
+/// GiNaC orders terms by creation order, so this makes every printed result reproducible. Every
+/// reader calls it once its names are known.
+void create_symbols(Model& model);
+
 /// 64-bit FNV-1a, printed as 16 hex digits: a stable content hash.
 std::string content_hash(const std::string& text);
 

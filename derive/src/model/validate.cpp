@@ -32,11 +32,36 @@ public:
     explicit Validator(Model& model) : model_(model) {}
 
     void run() {
+        dissipation_constants();
         check_dimensions();
         validate_physics();
     }
 
 private:
+    // A coordinate's damping, Coulomb friction and its smoothing velocity: constants of the
+    // parameters that remove energy. A value is checked where a reader gave one (its position
+    // is set), zero or not: a smoothing velocity of 0 is refused too.
+    void dissipation_constants() const {
+        for (const Coordinate& c : model_.coordinates) {
+            const std::string ctx = "coordinate '" + c.name + "'";
+            auto constant = [&](const char* key, const GiNaC::ex& value, const SourcePos& pos, bool positive) {
+                if (pos.line <= 0 && value.is_zero()) return;
+                if (state_dependent(value))
+                    throw InputError(pos, ctx + " '" + key + "' must be a constant of the parameters, not depend on the state "
+                                          "or the inputs (a state-dependent dissipation is a Rayleigh function: 'dissipation')");
+                double v = value_of(value, pos, ctx + " '" + key + "'");
+                if (positive && !(v > 0))
+                    throw InputError(pos, ctx + " '" + key + "' must be positive (the velocity over which Coulomb friction "
+                                          "changes sign), got " + short_number(v));
+                if (!positive && !(v >= 0))
+                    throw InputError(pos, ctx + " '" + key + "' must not be negative (it would add energy), got " + short_number(v));
+            };
+            constant("damping", c.damping, c.damping_pos, false);
+            constant("coulomb", c.coulomb, c.coulomb_pos, false);
+            constant("coulomb_smoothing", c.coulomb_smoothing, c.coulomb_smoothing_pos, true);
+        }
+    }
+
     // Units and dimensions (docs/model-files.md, "Units"): every field against the dimension its
     // place in the mechanics gives it, before any derivation, so that a position missing its
     // length factor is an error at that position. With every input of K and U checked, every

@@ -15,7 +15,7 @@ namespace derive {
 /// field against the dimension its place in the mechanics gives it (docs/model-files.md,
 /// "Units"), and physical validity (positive masses and lengths, inertia tensors symmetric,
 /// positive semi-definite and obeying the triangle inequality, constants that do not depend on
-/// the state, dissipation that removes energy, every world-form coordinate used). Every problem
+/// the state, damping and friction constants that are not negative, dissipation that removes energy, every world-form coordinate used). Every problem
 /// is an InputError at the position the model keeps for the value (Body::mass_pos, ...).
 void validate(Model& model);
 

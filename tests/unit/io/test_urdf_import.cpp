@@ -16,6 +16,8 @@
 #include "base/diagnostics.hpp"
 #include "io/model_file.hpp"
 #include "test_support.hpp"
+#include "io/model_file_writer.hpp"
+#include "io/robot_model.hpp"
 #include "io/urdf_import.hpp"
 
 using namespace test_support;
@@ -75,7 +77,7 @@ TEST_CASE("urdf_identifier: separators become one _, leading digits get a prefix
 
 TEST_CASE("the WAM: coordinates j1..j7 from /j1../j7, a parameter for every number, the rotated inertias") {
     derive::UrdfImport w = derive::import_urdf_file(wam_path);
-    toml::table t = toml::parse(w.model_toml);
+    toml::table t = toml::parse(derive::write_model_file(w.robot));
     CHECK(w.model_name == "wam");
     CHECK(str(t.get("name")) == "wam");
     CHECK(coordinate_names(t) == std::vector<std::string>{"j1", "j2", "j3", "j4", "j5", "j6", "j7"});
@@ -86,7 +88,7 @@ TEST_CASE("the WAM: coordinates j1..j7 from /j1../j7, a parameter for every numb
     CHECK(str(t["inputs"][0]["coordinate"].node()) == "j1");
     CHECK(std::find(w.name_mapping.begin(), w.name_mapping.end(), std::make_pair(std::string("/j1"), std::string("j1"))) !=
           w.name_mapping.end());
-    CHECK(w.model_toml.find("#   joint /j1 -> coordinate j1, input tau_j1") != std::string::npos);
+    CHECK(derive::write_model_file(w.robot).find("#   joint /j1 -> coordinate j1, input tau_j1") != std::string::npos);
     CHECK(str(t.get("description")).find("/j1 -> j1") != std::string::npos);
 
     const toml::table& wam1 = body(t, "wam1");
@@ -123,28 +125,76 @@ TEST_CASE("the WAM: coordinates j1..j7 from /j1../j7, a parameter for every numb
     }
 }
 
-TEST_CASE("every line of the model file knows the URDF line it came from") {
-    derive::UrdfImport w = derive::import_urdf_file(wam_path);
-    auto line_of = [&](const std::string& text) {
-        std::size_t at = w.model_toml.find(text);
-        REQUIRE_MESSAGE(at != std::string::npos, text);
-        return static_cast<int>(std::count(w.model_toml.begin(), w.model_toml.begin() + static_cast<std::ptrdiff_t>(at), '\n')) + 1;
+TEST_CASE("the model built from a URDF keeps the line and column of every value") {
+    const derive::Model w = derive::build_model(derive::import_urdf_file(wam_path).robot);
+    auto body = [&](const std::string& name) -> const derive::Body& {
+        for (const derive::Body& b : w.bodies)
+            if (b.name == name) return b;
+        FAIL("no body " << name);
+        throw 0;
     };
-    CHECK(w.source_lines.size() == static_cast<std::size_t>(std::count(w.model_toml.begin(), w.model_toml.end(), '\n')));
-    CHECK(w.urdf_line(line_of("name = \"wam7\"")) == 202);                      // <link name="/wam7">
-    CHECK(w.urdf_line(line_of("joint = { type = \"revolute\", axis = [\"0\", \"0\", \"1\"], coordinate = \"j7\"")) == 223);  // <joint name="/j7">
-    CHECK(w.urdf_line(line_of("mass = \"m_wam7\"")) == 212);                    // its <inertial>
-    CHECK(w.urdf_line(line_of("m_wam7 = {")) == 212);
-    CHECK(w.urdf_line(line_of("roll_j7 = {")) == 224);                          // the joint's <origin>
-    CHECK(w.urdf_line(line_of("{ name = \"j7\"")) == 223);
-    CHECK(w.urdf_line(line_of("name = \"tau_j7\"")) == 223);
-    CHECK(w.urdf_line(1) == 0);  // the file's own comments
-    CHECK(w.urdf_line(100000) == 0);
+    auto parameter = [&](const std::string& name) -> const derive::Parameter& {
+        for (const derive::Parameter& p : w.parameters)
+            if (p.name == name) return p;
+        FAIL("no parameter " << name);
+        throw 0;
+    };
+    const std::string at = std::string(wam_path) + ":";
+    const derive::Body& wam7 = body("wam7");
+    CHECK(wam7.pos.str() == at + "202:3");                    // <link name="/wam7">
+    CHECK(wam7.joint.pos.str() == at + "223:3");              // <joint name="/j7">
+    CHECK(wam7.mass_pos.str() == at + "214:13");              // <mass value=...>
+    CHECK(wam7.inertia_entry_pos[0][0].str() == at + "215:16");  // <inertia ixx=...>
+    CHECK(wam7.origin_rpy_pos.entry[0].str() == at + "224:13");  // the joint's <origin rpy=...>
+    CHECK(wam7.joint.axis_pos.at.str() == at + "227:11");     // <axis xyz=...>
+    REQUIRE(wam7.joint.limit_pos.size() == 4);
+    CHECK(wam7.joint.limit_pos[1].str() == at + "228:41");    // <limit ... upper=...>
+    CHECK(parameter("m_wam7").pos.str() == at + "214:13");
+    CHECK(parameter("roll_j7").pos.str() == at + "224:13");
+    CHECK(w.coordinates.back().pos.str() == at + "223:3");
+    CHECK(w.inputs.back().pos.str() == at + "223:3");
+}
+
+TEST_CASE("the model built from a URDF is the model read back from its model file") {
+    std::vector<std::string> paths = {wam_path, kr5_path};
+    for (const std::string& f : files_in(source_path("tests/data/urdf")))
+        if (f.size() > 5 && f.substr(f.size() - 5) == ".urdf") paths.push_back(data(f));
+    CHECK(paths.size() >= 4);
+    for (const std::string& path : paths) {
+        INFO(path);
+        derive::UrdfImport imported = derive::import_urdf_file(path);
+        const derive::Model built = derive::build_model(imported.robot);
+        const derive::Model read = derive::load_model_text(derive::write_model_file(imported.robot), path);
+        CHECK(built.canonical_text() == read.canonical_text());
+        // What the canonical text leaves out but the generated files and reports show.
+        CHECK(built.description == read.description);
+        REQUIRE(built.coordinates.size() == read.coordinates.size());
+        for (std::size_t i = 0; i < built.coordinates.size(); ++i) {
+            CHECK(built.coordinates[i].unit == read.coordinates[i].unit);
+            CHECK(built.coordinates[i].description == read.coordinates[i].description);
+        }
+        for (std::size_t i = 0; i < built.parameters.size(); ++i) CHECK(built.parameters[i].description == read.parameters[i].description);
+        REQUIRE(built.inputs.size() == read.inputs.size());
+        for (std::size_t i = 0; i < built.inputs.size(); ++i) {
+            CHECK(built.inputs[i].unit == read.inputs[i].unit);
+            CHECK(built.inputs[i].description == read.inputs[i].description);
+        }
+        REQUIRE(built.bodies.size() == read.bodies.size());
+        for (std::size_t i = 0; i < built.bodies.size(); ++i) {
+            const auto& a = built.bodies[i].joint.limits;
+            const auto& b = read.bodies[i].joint.limits;
+            REQUIRE(a.size() == b.size());
+            for (std::size_t k = 0; k < a.size(); ++k) {
+                CHECK(a[k].first == b[k].first);
+                CHECK((a[k].second - b[k].second).is_zero());
+            }
+        }
+    }
 }
 
 TEST_CASE("the KR5: names kept, a tilted world link, 1e-20 inertia products kept, deterministic output") {
     derive::UrdfImport k = derive::import_urdf_file(kr5_path);
-    toml::table t = toml::parse(k.model_toml);
+    toml::table t = toml::parse(derive::write_model_file(k.robot));
     CHECK(k.model_name == "KR5sixxR650WP_description");
     CHECK(coordinate_names(t) ==
           std::vector<std::string>{"shoulder_yaw", "shoulder_pitch", "elbow_pitch", "elbow_roll", "wrist_pitch", "wrist_roll"});
@@ -157,17 +207,17 @@ TEST_CASE("the KR5: names kept, a tilted world link, 1e-20 inertia products kept
     CHECK(parameter(t, "cz_palm") == 1.11022302462516e-15);
     CHECK(t["parameters"]["g"]["value"].value<double>() == 9.81);
     // No absolute path, nothing from the machine: the same text from another path to the file.
-    CHECK(k.model_toml.find("/usr/share") == std::string::npos);
+    CHECK(derive::write_model_file(k.robot).find("/usr/share") == std::string::npos);
     std::string dir = temp_folder("urdf-copy");
     run("cp '" + std::string(kr5_path) + "' '" + dir + "/KR5 sixx R650.urdf'");
-    CHECK(derive::import_urdf_file(dir + "/KR5 sixx R650.urdf").model_toml == k.model_toml);
-    CHECK(derive::import_urdf_file(kr5_path).model_toml == k.model_toml);
+    CHECK(derive::write_model_file(derive::import_urdf_file(dir + "/KR5 sixx R650.urdf").robot) == derive::write_model_file(k.robot));
+    CHECK(derive::write_model_file(derive::import_urdf_file(kr5_path).robot) == derive::write_model_file(k.robot));
     CHECK(k.diagnostics.empty());
 }
 
 TEST_CASE("document order, not urdfdom's alphabetical maps, and literals, limits, renames, warnings") {
     derive::UrdfImport f = derive::import_urdf_file(data("features.urdf"));
-    toml::table t = toml::parse(f.model_toml);
+    toml::table t = toml::parse(derive::write_model_file(f.robot));
     CHECK(f.model_name == "test_bot_2");
     CHECK(coordinate_names(t) == std::vector<std::string>{"zeta", "alpha", "beta"});
     CHECK(str(t["inputs"][0]["name"].node()) == "tau_zeta");
@@ -206,18 +256,18 @@ TEST_CASE("document order, not urdfdom's alphabetical maps, and literals, limits
     CHECK(t["parameters"]["fc_zeta"]["value"].value<double>() == 0.1);
     CHECK(t["parameters"]["eps_zeta"]["value"].value<double>() == derive::urdf_coulomb_smoothing);
     CHECK_FALSE(t["coordinates"][1].as_table()->contains("damping"));  // /alpha has no <dynamics>
-    const derive::Model model = derive::load_model_text(f.model_toml, "features.toml");
+    const derive::Model model = derive::load_model_text(derive::write_model_file(f.robot), "features.toml");
     CHECK(model.coordinates[0].damping == model.symbols().at("b_zeta"));
     CHECK(model.coordinates[0].coulomb == model.symbols().at("fc_zeta"));
-    CHECK(f.model_toml.find("# safety_controller") != std::string::npos);
+    CHECK(derive::write_model_file(f.robot).find("# safety_controller") != std::string::npos);
     // Meshes are never opened (package://nowhere resolves nowhere) and leave no trace.
-    CHECK(f.model_toml.find("nowhere") == std::string::npos);
+    CHECK(derive::write_model_file(f.robot).find("nowhere") == std::string::npos);
 }
 
 TEST_CASE("a UTF-8 byte order mark and a DOCTYPE are XML, not errors") {
     std::string text = read_file(data("tilted arm.urdf"));
     derive::UrdfImport plain = derive::import_urdf_text(text, "a.urdf");
-    CHECK(derive::import_urdf_text("\xEF\xBB\xBF" + text, "a.urdf").model_toml == plain.model_toml);
+    CHECK(derive::write_model_file(derive::import_urdf_text("\xEF\xBB\xBF" + text, "a.urdf").robot) == derive::write_model_file(plain.robot));
     CHECK(derive::import_urdf_text("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE robot>\n" + text, "a.urdf")
               .coordinates == 1);
 }
@@ -238,7 +288,7 @@ TEST_CASE("derive import writes the model file and prints the mapping, and a fil
     CHECK(r.out.find("model wam, 7 coordinates, 8 bodies") != std::string::npos);
     CHECK(r.out.find("  joint /j1 -> coordinate j1, input tau_j1\n") != std::string::npos);
     CHECK(r.out.find("  link /wam1 -> body wam1\n") != std::string::npos);
-    CHECK(read_file(dir + "/my wam.toml") == derive::import_urdf_file(wam_path).model_toml);
+    CHECK(read_file(dir + "/my wam.toml") == derive::write_model_file(derive::import_urdf_file(wam_path).robot));
     RunResult k = run(derive_binary() + " import '" + kr5_path + "' -o '" + dir + "/kr5.toml' --name kr5");
     CHECK(k.status == 0);
     CHECK(read_file(dir + "/kr5.toml").find("name = \"kr5\"") != std::string::npos);
