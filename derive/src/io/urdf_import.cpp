@@ -1,4 +1,4 @@
-// URDF → tree-form model file: urdfdom reads the robot; the XML scan (xml_scan.hpp) adds what
+// URDF → RobotDescription: urdfdom reads the robot; the XML scan (xml_scan.hpp) adds what
 // urdfdom does not keep (the document order of joints, positions, the rpy text as written).
 #include "io/urdf_import.hpp"
 

@@ -15,8 +15,9 @@ namespace derive {
 /// field against the dimension its place in the mechanics gives it (docs/model-files.md,
 /// "Units"), and physical validity (positive masses and lengths, inertia tensors symmetric,
 /// positive semi-definite and obeying the triangle inequality, constants that do not depend on
-/// the state, damping and friction constants that are not negative, dissipation that removes energy, every world-form coordinate used). Every problem
-/// is an InputError at the position the model keeps for the value (Body::mass_pos, ...).
+/// the state, damping and friction that are not negative, dissipation that removes energy,
+/// every world-form coordinate used). Every problem is an InputError at the position the model
+/// keeps for the value (Body::mass_pos, ...).
 void validate(Model& model);
 
 /// True if `e` holds a coordinate, a velocity, an acceleration or an input of `model`.
