@@ -31,11 +31,11 @@ constexpr int nu = 1;
 constexpr int nx = 2 * nq;
 constexpr int np = 7;
 
-/// Names of the coordinate, in array order, followed by nullptr.
+/// Names of the coordinates, in array order, followed by nullptr.
 constexpr const char* coordinate_names[] = {"theta0", "theta1", nullptr};
-/// Names of the input, in array order, followed by nullptr.
+/// Names of the inputs, in array order, followed by nullptr.
 constexpr const char* input_names[] = {"tau", nullptr};
-/// Names of the parameter, in array order, followed by nullptr.
+/// Names of the parameters, in array order, followed by nullptr.
 constexpr const char* parameter_names[] = {"I0", "I1", "L0", "L1", "g", "l1", "m1", nullptr};
 
 /// The model's parameters; the defaults are the model file's values.

@@ -10,6 +10,9 @@ parameter sets (each parameter its default times a factor in [0.5, 1.5]); where 
 prepare(), the overloads taking Prepared<T> are evaluated too and compared with BEFORE. The
 error of an output array is max |after − before| / max |before| over the array (relative to
 the array's scale: entries that cancel to nearly zero make entrywise ratios meaningless).
+Where it exceeds the tolerance, both are also compared with BEFORE evaluated in long double
+(T = long double): the change passes if AFTER's largest error against that is at most twice
+BEFORE's own (rounding differences amplified by ill-conditioned solves of long chains).
 Prints one line a header with the largest error of each function, and exits 1 if any error
 exceeds the tolerance or a header does not compile. Used to show that a change of the code
 generator changed the text of the recursive headers but not their results.
@@ -36,11 +39,12 @@ namespace after {
 }
 namespace B = before::%(name)s;
 namespace A = after::%(name)s;
-static double worst_of(const std::vector<double>& a, const std::vector<double>& b) {
+template <class X, class Y>
+static double worst_of(const std::vector<X>& a, const std::vector<Y>& b) {
     double scale = 0, err = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
-        scale = std::fmax(scale, std::fabs(a[i]));
-        err = std::fmax(err, std::fabs(a[i] - b[i]));
+        scale = std::fmax(scale, std::fabs(double(a[i])));
+        err = std::fmax(err, std::fabs(double(a[i] - b[i])));
     }
     if (std::isnan(err)) return INFINITY;
     return scale > 0 ? err / scale : err;
@@ -51,13 +55,16 @@ int main() {
     std::mt19937 rng(20251218);
     std::uniform_real_distribution<double> angle(-3.1, 3.1), rate(-2.0, 2.0), factor(0.5, 1.5);
 %(declare)s
+    bool bad = false;
     for (int trial = 0; trial < 8; ++trial) {
         B::Params<double> pb;
         A::Params<double> pa;
+        B::Params<long double> pl;
         for (int i = 0; i < B::np; ++i) {
             double f = factor(rng);
             *B::parameter(pb, i) *= f;
             *A::parameter(pa, i) *= f;
+            *B::parameter(pl, i) = *B::parameter(pb, i);
         }
 %(prepare)s
         std::vector<double> in_q(cap), in_dq(cap), in_ddq(cap), in_u(cap), in_x(cap);
@@ -71,10 +78,12 @@ int main() {
             in_x[i] = in_q[i];
             in_x[B::nq + i] = in_dq[i];
         }
+        std::vector<long double> lin_q(in_q.begin(), in_q.end()), lin_dq(in_dq.begin(), in_dq.end()),
+            lin_ddq(in_ddq.begin(), in_ddq.end()), lin_u(in_u.begin(), in_u.end()), lin_x(in_x.begin(), in_x.end());
 %(calls)s
     }
 %(report)s
-    return 0;
+    return bad ? 1 : 0;
 }
 """
 
@@ -96,7 +105,7 @@ def functions(header):
     return out
 
 
-def program(before, after):
+def program(before, after, tolerance):
     fns = functions(before)
     text = open(after).read()
     prepared = "prepare(const Params<T>& p)" in text
@@ -104,10 +113,17 @@ def program(before, after):
     for name, scalar, args in fns:
         variants = ["after"] + (["prepared"] if prepared else [])
         for v in variants:
-            declare.append("    double worst_%s_%s = 0;" % (name, v))
+            declare.append("    double worst_%s_%s = 0, eb_%s_%s = 0, ea_%s_%s = 0;" % (name, v, name, v, name, v))
         outs = [a for a, k in args if k == "out"]
         ins = [a for a, k in args if k == "in"]
         calls.append("        {")
+        for o in outs:
+            calls.append("            std::vector<long double> ref_%s(cap, 0.25L);" % o)
+        argl = ["pl"] + ["lin_%s.data()" % a for a in ins] + ["ref_%s.data()" % o for o in outs]
+        if scalar:
+            calls.append("            std::vector<long double> ref_r{B::%s(%s)};" % (name, ", ".join(argl)))
+        else:
+            calls.append("            B::%s(%s);" % (name, ", ".join(argl)))
         for who in ["before"] + variants:
             for o in outs:
                 calls.append("            std::vector<double> %s_%s(cap, 0.25);" % (who, o))
@@ -124,12 +140,23 @@ def program(before, after):
             for pattern in vals:
                 calls.append("            worst_%s_%s = std::fmax(worst_%s_%s, worst_of(%s, %s));"
                              % (name, v, name, v, pattern % "before", pattern % v))
+                calls.append("            eb_%s_%s = std::fmax(eb_%s_%s, worst_of(%s, %s));"
+                             % (name, v, name, v, pattern % "before", pattern % "ref"))
+                calls.append("            ea_%s_%s = std::fmax(ea_%s_%s, worst_of(%s, %s));"
+                             % (name, v, name, v, pattern % v, pattern % "ref"))
         calls.append("        }")
         for v in variants:
             report.append('    std::printf("%%s%%s %%.2e", "%s", "%s", worst_%s_%s);'
                           % (" " + name, "" if v == "after" else "(prepared)", name, v))
+            # Beyond the tolerance, a change still passes if its largest error against the long
+            # double evaluation of BEFORE is at most twice BEFORE's own: rounding amplified by
+            # an ill-conditioned solve (long chains), not a different result.
+            report.append('    if (worst_%s_%s > tolerance) {' % (name, v))
+            report.append('        std::printf(" [vs long double: before %%.2e, after %%.2e]", eb_%s_%s, ea_%s_%s);' % (name, v, name, v))
+            report.append('        if (ea_%s_%s > 2 * eb_%s_%s) bad = true;' % (name, v, name, v))
+            report.append('    }')
     prep = "        const auto pp = A::prepare(pa);" if prepared else ""
-    return PROGRAM % {"name": os.path.basename(before)[:-4], "before": os.path.abspath(before), "after": os.path.abspath(after), "declare": "\n".join(declare),
+    return ("static const double tolerance = %r;\n" % tolerance) + PROGRAM % {"name": os.path.basename(before)[:-4], "before": os.path.abspath(before), "after": os.path.abspath(after), "declare": "\n".join(declare),
                       "prepare": prep, "calls": "\n".join(calls), "report": "\n".join(report)}
 
 
@@ -150,17 +177,16 @@ def main():
                 continue
             src, exe = os.path.join(tmp, "compare.cpp"), os.path.join(tmp, "compare")
             with open(src, "w") as f:
-                f.write(program(before, after))
+                f.write(program(before, after, a.tolerance))
             r = subprocess.run([a.compiler, "-std=c++17", "-O0", "-w", src, "-o", exe], capture_output=True, text=True)
             if r.returncode != 0:
                 print("%s: does not compile\n%s" % (n, r.stderr[:2000]))
                 failed = True
                 continue
-            out = subprocess.run([exe], capture_output=True, text=True).stdout
-            errors = [float(x) for x in re.findall(r" ([0-9.]+e[-+][0-9]+|inf)", out)]
-            bad = [e for e in errors if not e <= a.tolerance]
-            failed = failed or bool(bad) or not errors
-            print("%s%s:%s" % ("FAIL " if bad or not errors else "", n, out))
+            run = subprocess.run([exe], capture_output=True, text=True)
+            bad = run.returncode != 0 or "e" not in run.stdout
+            failed = failed or bad
+            print("%s%s:%s" % ("FAIL " if bad else "", n, run.stdout), flush=True)
     sys.exit(1 if failed else 0)
 
 

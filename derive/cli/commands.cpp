@@ -218,7 +218,9 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
                 return std::to_string(forward_dynamics_ops(h)) + "\n" + h.text;
             });
             timer.stage(text ? "lagrange (compared)" : "lagrange (too large, skipped)");
-            if (text && std::stol(text->substr(0, text->find('\n'))) < forward_dynamics_ops(header)) {
+            // A tie goes to the Lagrangian form: its closed form was chosen at equal counts before
+            // the recursive programs folded constants (spherical_pendulum_tree, 29 and 29).
+            if (text && std::stol(text->substr(0, text->find('\n'))) <= forward_dynamics_ops(header)) {
                 header = lagrangian_header(model, g, common.max_terms, common.max_seconds, quiet);
                 formulation = "lagrange";
             }

@@ -296,6 +296,7 @@ public:
     GeneratedHeader build() {
         if (recursive_) {
             recursive();
+            prepare_parameters(code_);  // the C emitter leaves prepare() out
         } else {
             mass_matrix();
             coriolis_matrix();

@@ -29,6 +29,11 @@ CodeStatement CodeStatement::give(const ex& value) {
     return st;
 }
 
+CodeStatement CodeStatement::comment(const std::string& text) {
+    CodeStatement st{Kind::comment, {}, text, {}, 0, {}, 0};
+    return st;
+}
+
 namespace {
 
 void note_uses(const ex& e, const InputSlots& inputs, std::set<std::string>& arguments, std::set<std::string>& functions) {
@@ -71,8 +76,12 @@ std::vector<std::string> FunctionCode::functions_called() const {
 }
 
 void append_program(FunctionCode& function, const Program& program) {
+    int section = -1;
     for (std::size_t k = 0; k < program.statements().size(); ++k) {
         const auto& st = program.statements()[k];
+        if (st.section != section && st.section >= 0)
+            function.statements.push_back(CodeStatement::comment(program.sections()[static_cast<std::size_t>(st.section)]));
+        section = st.section;
         function.statements.push_back(CodeStatement::local(st.name, "t" + std::to_string(k), st.value));
     }
     for (const auto& o : program.outputs()) {
@@ -84,6 +93,81 @@ void append_program(FunctionCode& function, const Program& program) {
             function.statements.push_back(CodeStatement::store(o.array, o.index, o.value));
         }
     }
+}
+
+namespace {
+
+// True when every symbol of e is a parameter (an input slot with a member) or in `known`.
+bool reads_only(const ex& e, const InputSlots& inputs, const GiNaC::exmap& known) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+        if (known.count(e)) return true;
+        auto it = inputs.find(e);
+        return it != inputs.end() && !it->second.member.empty();
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (!reads_only(e.op(i), inputs, known)) return false;
+    return true;
+}
+
+}  // namespace
+
+void prepare_parameters(ModelCode& code) {
+    using ExToSymbol = std::unordered_map<ex, GiNaC::symbol, std::hash<GiNaC::ex>, GiNaC::ex_is_equal>;
+    ExToSymbol shared;  // value (over parameters and earlier shared values) → its k symbol
+    std::vector<CodeStatement> prepared;
+    InputSlots inputs;
+    for (FunctionCode& f : code.functions) {
+        bool takes_parameters = false;
+        for (const auto& a : f.arguments) takes_parameters = takes_parameters || a.kind == Argument::Kind::parameters;
+        if (!takes_parameters || !f.loops.empty()) continue;
+        GiNaC::exmap to_shared;  // this function's parameter-only locals → their k symbols
+        for (const auto& st : f.statements) {
+            if (st.kind != CodeStatement::Kind::local || !reads_only(st.value, f.inputs, to_shared)) continue;
+            ex value = st.value.subs(to_shared);
+            auto it = shared.find(value);
+            if (it == shared.end()) {
+                GiNaC::symbol k("k" + std::to_string(prepared.size()));
+                for (auto& [s, slot] : f.inputs)
+                    if (!slot.member.empty()) inputs[s] = slot;
+                inputs[k] = InputSlot{"pp.k", static_cast<unsigned>(prepared.size()), ""};
+                prepared.push_back(CodeStatement::store("pp.k", static_cast<unsigned>(prepared.size()), value));
+                it = shared.emplace(value, k).first;
+            }
+            to_shared[st.symbol] = it->second;
+        }
+    }
+    if (prepared.empty()) return;
+    for (FunctionCode& f : code.functions) {
+        bool takes_parameters = false;
+        for (const auto& a : f.arguments) takes_parameters = takes_parameters || a.kind == Argument::Kind::parameters;
+        if (!takes_parameters) continue;
+        f.has_prepared = true;
+        if (!f.loops.empty()) continue;  // its calls take the prepared values along
+        GiNaC::exmap to_shared;
+        f.prepared_inputs = f.inputs;
+        for (const auto& st : f.statements) {
+            if (st.kind == CodeStatement::Kind::local && reads_only(st.value, f.inputs, to_shared)) {
+                const GiNaC::symbol& k = shared.at(st.value.subs(to_shared));
+                to_shared[st.symbol] = k;
+                f.prepared_inputs[k] = inputs.at(k);
+                continue;
+            }
+            CodeStatement copy = st;
+            copy.value = st.value.subs(to_shared);
+            f.prepared_statements.push_back(std::move(copy));
+        }
+        // A comment left with no statement after it names nothing.
+        std::vector<CodeStatement> kept;
+        for (std::size_t i = 0; i < f.prepared_statements.size(); ++i) {
+            const auto& st = f.prepared_statements[i];
+            bool next_is_comment = i + 1 == f.prepared_statements.size() || f.prepared_statements[i + 1].kind == CodeStatement::Kind::comment;
+            if (st.kind == CodeStatement::Kind::comment && next_is_comment) continue;
+            kept.push_back(st);
+        }
+        f.prepared_statements = std::move(kept);
+    }
+    code.prepare_statements = std::move(prepared);
+    code.prepare_inputs = std::move(inputs);
 }
 
 std::string expand_loops(const std::string& line, const std::string& conversion, const std::string& scalar,
@@ -141,6 +225,7 @@ std::vector<std::string> body_lines(const FunctionCode& function, const Dialect&
                 break;
             }
             case CodeStatement::Kind::give: lines.push_back("return " + value + ";"); break;
+            case CodeStatement::Kind::comment: lines.push_back("// " + st.name); break;
         }
     }
     return lines;
@@ -189,7 +274,17 @@ std::string model_comment(const ModelCode& code, const std::string& params_type,
                                        : " (on " + model.coordinates[model.inputs[k].coordinate].name + ")") +
                (k + 1 < model.inputs.size() ? "," : "");
     out += "\n//   x [nx = 2 nq] = [q; dq], dx = [dq; ddq]\n//   parameters (members of " + params_type + "):";
-    for (const auto& p : model.parameters) out += " " + p.name;
+    // Wrapped at 100 columns in recursive headers (a robot has hundreds of parameters); the
+    // Lagrangian headers keep their one line, byte for byte.
+    std::size_t column = out.size() - out.rfind('\n');
+    for (const auto& p : model.parameters) {
+        if (!code.formulation_note.empty() && column + 1 + p.name.size() > 100) {
+            out += "\n//    ";
+            column = 7;
+        }
+        out += " " + p.name;
+        column += 1 + p.name.size();
+    }
     out += "\n//   Units: SI, as the model file gives them.\n";
     return out;
 }

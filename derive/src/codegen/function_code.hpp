@@ -39,6 +39,7 @@ struct CodeStatement {
         store,  // array[index] = value
         fill,   // array[0 .. product of the size constants in `extent`) = value
         give,   // return value (the function returns a scalar)
+        comment,  // a comment line `name` before the statements of one step (no value)
     } kind;
     GiNaC::symbol symbol;
     std::string name, array;
@@ -51,6 +52,7 @@ struct CodeStatement {
     static CodeStatement store(const std::string& array, unsigned index, const GiNaC::ex& value);
     static CodeStatement fill(const std::string& array, const std::vector<std::string>& extent, const GiNaC::ex& value);
     static CodeStatement give(const GiNaC::ex& value);
+    static CodeStatement comment(const std::string& text);
 };
 
 /// One generated function. Its body is either `statements` (straight-line code) or `loops`:
@@ -65,6 +67,11 @@ struct FunctionCode {
     InputSlots inputs;
     std::vector<CodeStatement> statements;
     std::vector<std::string> loops;
+    /// The body of the overload that takes prepare()'s result (see prepare_parameters): the
+    /// statements without the parameter-only ones, which it reads from the member k instead.
+    bool has_prepared = false;
+    std::vector<CodeStatement> prepared_statements;
+    InputSlots prepared_inputs;
 
     /// Argument names that the statements read or write (loop bodies use all of theirs).
     std::set<std::string> arguments_used() const;
@@ -87,10 +94,22 @@ struct ModelCode {
     std::string tables_doc;         // comment lines of the tables
     std::vector<IntTable> tables;
     std::vector<FunctionCode> functions;  // in definition order (helpers first)
+    /// The parameter-only values of every function, computed once by prepare() (stores into
+    /// the array "k"; empty: the file has no prepare()).
+    std::vector<CodeStatement> prepare_statements;
+    InputSlots prepare_inputs;
 };
 
-/// The statements of a program: temporaries as locals t0, t1, ... in program order, outputs as
-/// stores into their arrays; an output array named "energy" becomes a local returned.
+/// Moves the temporaries that read only parameters (sin and cos of fixed origin angles,
+/// products of masses and lengths) out of every function with a parameter argument into one
+/// shared list, ModelCode::prepare_statements, each value once; each such function gets the
+/// body of an overload that reads them from prepare()'s result. Nothing changes when no
+/// function has such a temporary.
+void prepare_parameters(ModelCode& code);
+
+/// The statements of a program: temporaries as locals t0, t1, ... in program order, each run of
+/// one section after a comment naming it, outputs as stores into their arrays; an output array
+/// named "energy" becomes a local returned.
 void append_program(FunctionCode& function, const Program& program);
 
 /// Expands the notation of FunctionCode::loops for one language: `$T(` a conversion to the

@@ -46,11 +46,40 @@ bool is_program_atom(const ex& e) {
 }
 
 ex Program::let(const ex& value) {
+    if (is_a<GiNaC::add>(value)) {
+        ex shorter = folded(value);
+        if (!shorter.is_equal(value)) return let(shorter);
+    }
     // A sum inside a product has the sign GiNaC's hash order gives it, different from run to
     // run (chain_planar_12 gave 4 headers in 6 runs): bound with its printed sign instead.
     if (is_a<GiNaC::add>(value) && prints_negated(value)) return -let(-value);
     ex a = atomize(value);
     return is_program_atom(a) ? a : bind(a);
+}
+
+// The sum with every term that is (a number times) a temporary holding a sum written out, if
+// that leaves fewer terms (something cancelled), else the sum itself. Rodrigues' c + (1 − c) a²
+// with a = 1 is the case: 1 − c is a temporary, and c + (1 − c) is 1.
+ex Program::folded(const ex& sum) const {
+    auto count = [](const ex& e) { return is_a<GiNaC::add>(e) ? e.nops() : std::size_t(1); };
+    ex out = 0;
+    bool any = false;
+    for (std::size_t i = 0; i < sum.nops(); ++i) {
+        const ex& term = sum.op(i);
+        ex coefficient = 1, symbol = term;
+        if (is_a<GiNaC::mul>(term) && term.nops() == 2 && is_a<GiNaC::numeric>(term.op(1))) {
+            symbol = term.op(0);
+            coefficient = term.op(1);
+        }
+        const ex* value = is_a<GiNaC::symbol>(symbol) ? value_of(symbol) : nullptr;
+        if (value && is_a<GiNaC::add>(*value)) {
+            out += GiNaC::expand(coefficient * *value);
+            any = true;
+        } else {
+            out += term;
+        }
+    }
+    return any && count(out) < count(sum) ? out : sum;
 }
 
 // GiNaC orders operands by hashes that change from process to process; temporaries are
@@ -131,12 +160,14 @@ GiNaC::symbol Program::push(const ex& value) {
     // A unique name: the printers order operands by name, so equal names would fall back on
     // GiNaC's per-process order.
     GiNaC::symbol t("t" + std::to_string(statements_.size()));
-    statements_.push_back({t, value});
+    statements_.push_back({t, value, static_cast<int>(sections_.size()) - 1});
     ids_.emplace(t, static_cast<int>(statements_.size() - 1));
     return t;
 }
 
 GiNaC::symbol Program::copy(const ex& value) { return push(let(value)); }
+
+void Program::section(const std::string& name) { sections_.push_back(name); }
 
 void Program::output(const std::string& array, unsigned index, const ex& value) { outputs_.push_back({array, index, let(value)}); }
 
@@ -229,6 +260,7 @@ Program Program::pruned() const {
         p.ids_.emplace(statements_[i].name, static_cast<int>(p.statements_.size() - 1));
     }
     p.outputs_ = outputs_;
+    p.sections_ = sections_;
     return p;
 }
 

@@ -16,6 +16,7 @@ namespace derive {
 struct ProgramStatement {
     GiNaC::symbol name;
     GiNaC::ex value;  // a sum of products of atoms (numbers, inputs, earlier temporaries)
+    int section = -1;  // index into Program::sections() of the step that created it; −1: none
 };
 
 /// An output: array[index] = value (value is an atom: a number, an input or a temporary).
@@ -27,7 +28,9 @@ struct ProgramOutput {
 
 /// Temporaries are created by let(): identical values share one temporary (hash-consing), so
 /// common subexpressions are shared as they are built, in time linear in the program. Zeros
-/// and ones vanish by GiNaC's own evaluation (0*x = 0, 1*x = x, x - x = 0).
+/// and ones vanish by GiNaC's own evaluation (0*x = 0, 1*x = x, x - x = 0), also across
+/// temporaries: a sum whose terms cancel once a temporary holding a sum is written out
+/// (c − (c − 1)) is bound as the shorter sum (1).
 class Program {
 public:
     /// `value` reduced to an atom: itself if it already is one (a number, a symbol, a number
@@ -37,6 +40,10 @@ public:
     /// A new temporary holding `value`, shared with nothing (a cut for forward_tangents).
     GiNaC::symbol copy(const GiNaC::ex& value);
     void output(const std::string& array, unsigned index, const GiNaC::ex& value);
+    /// Names the step that the following statements belong to ("upper_arm (joint alpha):
+    /// velocity"); a statement shared by a later step keeps the name of the first.
+    void section(const std::string& name);
+    const std::vector<std::string>& sections() const { return sections_; }
 
     const std::vector<ProgramStatement>& statements() const { return statements_; }
     const std::vector<ProgramOutput>& outputs() const { return outputs_; }
@@ -62,6 +69,7 @@ public:
 private:
     using ExMap = std::unordered_map<GiNaC::ex, GiNaC::ex, std::hash<GiNaC::ex>, GiNaC::ex_is_equal>;
     GiNaC::ex atomize(const GiNaC::ex& e);
+    GiNaC::ex folded(const GiNaC::ex& sum) const;
     std::vector<GiNaC::ex> in_stable_order(const GiNaC::ex& e);
     GiNaC::ex bind(const GiNaC::ex& value);
     GiNaC::symbol push(const GiNaC::ex& value);
@@ -71,6 +79,7 @@ private:
 
     std::vector<ProgramStatement> statements_;
     std::vector<ProgramOutput> outputs_;
+    std::vector<std::string> sections_;
     ExMap bound_;  // value → temporary
     std::unordered_map<GiNaC::ex, int, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> ids_;
     int inputs_seen_ = 0;

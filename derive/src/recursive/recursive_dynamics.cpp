@@ -29,6 +29,7 @@ public:
     std::vector<Motion> velocities(const std::vector<ex>& rates) {
         std::vector<Motion> v(nbodies());
         for (unsigned i = 0; i < nbodies(); ++i) {
+            section(i, "velocity");
             Motion from_parent = parent_[i] < 0 ? Motion{} : s_.to_child(X_[i], v[up(i)]);
             Motion s = moves(i) ? joint_motion(i, rates[coordinate(i)]) : Motion{};
             v[i] = s_.add(from_parent, s);
@@ -44,6 +45,7 @@ public:
         Motion base = with_gravity ? gravity_acceleration() : Motion{};
         std::vector<Force> f(nbodies());
         for (unsigned i = 0; i < nbodies(); ++i) {
+            section(i, "acceleration and force (RNEA forward pass)");
             Motion from_parent = s_.to_child(X_[i], parent_[i] < 0 ? base : a[up(i)]);
             if (moves(i)) {
                 Motion sa = joint_motion(i, accel[coordinate(i)]);
@@ -57,11 +59,14 @@ public:
         // Backward pass: τ_i = S_iᵀ f_i, f_λ(i) += X_iᵀ f_i.
         std::vector<ex> tau(n_, ex(0));
         for (unsigned i = static_cast<unsigned>(nbodies()); i-- > 0;) {
+            section(i, "joint force (RNEA backward pass)");
             if (moves(i)) tau[coordinate(i)] = s_.dot(joint_motion(i, 1), f[i]);
             if (parent_[i] >= 0) f[up(i)] = s_.add(f[up(i)], s_.to_parent(X_[i], f[i]));
         }
-        if (with_gravity)
+        if (with_gravity && !model_.potential.is_zero()) {
+            p_.section("explicit potential's gradient");
             for (unsigned k = 0; k < n_; ++k) tau[k] = p_.let(tau[k] + potential_gradient(k));
+        }
         return tau;
     }
 
@@ -70,11 +75,15 @@ public:
         // Backward pass: I^c_λ(i) += X_iᵀ I^c_i X_i.
         std::vector<Inertia> Ic = inertia_;
         for (unsigned i = static_cast<unsigned>(nbodies()); i-- > 0;)
-            if (parent_[i] >= 0) Ic[up(i)] = s_.sum(Ic[up(i)], s_.in_parent(X_[i], Ic[i]));
+            if (parent_[i] >= 0) {
+                section(i, "composite inertia into its parent (CRBA)");
+                Ic[up(i)] = s_.sum(Ic[up(i)], s_.in_parent(X_[i], Ic[i]));
+            }
         // For each joint: F = I^c_i S_i, M_ii = S_iᵀ F, then F carried to every ancestor j: M_ij = S_jᵀ F.
         std::vector<std::vector<ex>> M(n_, std::vector<ex>(n_, ex(0)));
         for (unsigned i = 0; i < nbodies(); ++i) {
             if (!moves(i)) continue;
+            section(i, "mass matrix column (CRBA)");
             Force F = s_.times(Ic[i], joint_motion(i, 1));
             unsigned ci = coordinate(i);
             M[ci][ci] = s_.dot(joint_motion(i, 1), F);
@@ -93,9 +102,13 @@ public:
     std::vector<ex> momentum(const std::vector<ex>& rates) {
         std::vector<Motion> v = velocities(rates);
         std::vector<Force> h(nbodies());
-        for (unsigned i = 0; i < nbodies(); ++i) h[i] = s_.times(inertia_[i], v[i]);
+        for (unsigned i = 0; i < nbodies(); ++i) {
+            section(i, "momentum");
+            h[i] = s_.times(inertia_[i], v[i]);
+        }
         std::vector<ex> p(n_, ex(0));
         for (unsigned i = static_cast<unsigned>(nbodies()); i-- > 0;) {
+            section(i, "composite momentum");
             if (moves(i)) p[coordinate(i)] = s_.dot(joint_motion(i, 1), h[i]);
             if (parent_[i] >= 0) h[up(i)] = s_.add(h[up(i)], s_.to_parent(X_[i], h[i]));
         }
@@ -106,7 +119,10 @@ public:
     ex kinetic_energy(const std::vector<ex>& rates) {
         std::vector<Motion> v = velocities(rates);
         ex K = 0;
-        for (unsigned i = 0; i < nbodies(); ++i) K += s_.dot(v[i], s_.times(inertia_[i], v[i]));
+        for (unsigned i = 0; i < nbodies(); ++i) {
+            section(i, "kinetic energy");
+            K += s_.dot(v[i], s_.times(inertia_[i], v[i]));
+        }
         return p_.let(K / 2);
     }
 
@@ -117,6 +133,7 @@ public:
         std::vector<Mat3> R(nbodies());  // world from body
         std::vector<Vec3> o(nbodies());  // body origin in world coordinates
         for (unsigned i = 0; i < nbodies(); ++i) {
+            section(i, "world pose and potential energy");
             Mat3 Rt = Spatial::transpose(X_[i].E);  // parent from body
             if (parent_[i] < 0) {
                 R[i] = Rt;
@@ -165,6 +182,7 @@ public:
             }
             void store(int k, int i) { A[at(k)][at(i)] = a; }
         } steps{p_, A, F.inv_d, 0};
+        p_.section("M = L^T D L along the tree");
         ltdl_factor_walk(F.tree, steps);
         F.L = std::move(A);
         return F;
@@ -186,6 +204,7 @@ public:
                 if (!F.L[at(k)][at(i)].is_zero() && !y[at(i)].is_zero()) y[at(k)] = p.let(y[at(k)] - F.L[at(k)][at(i)] * y[at(i)]);
             }
         } steps{p_, F, y};
+        p_.section("solve with L^T D L");
         ltdl_solve_walk(F.tree, steps);
         std::vector<ex> x(n_, ex(0));
         for (std::size_t k = 0; k < order.size(); ++k) x[static_cast<std::size_t>(order[k])] = y[k];
@@ -203,6 +222,7 @@ public:
         std::vector<Vec6> pA(N), U(N);
         std::vector<ex> Dinv(N), u(N);
         for (unsigned i = 0; i < N; ++i) {
+            section(i, "velocity product and bias force (ABA pass 1)");
             c[i] = moves(i) ? s_.cross_motion(v[i], joint_motion(i, rates[coordinate(i)])) : Motion{};
             IA[i] = Spatial::rigid(inertia_[i]);
             Force b = s_.cross_force(v[i], s_.times(inertia_[i], v[i]));
@@ -211,6 +231,7 @@ public:
         // Pass 2, leaves first: U_i = I^A_i S_i, D_i = S_iᵀ U_i, u_i = τ_i − S_iᵀ p^A_i, and the
         // articulated inertia and bias force carried into λ(i).
         for (unsigned i = static_cast<unsigned>(N); i-- > 0;) {
+            section(i, "articulated inertia (ABA pass 2)");
             Mat6 Ia = IA[i];
             Vec6 pa = pA[i];
             Vec6 ci = Spatial::join(c[i].w, c[i].v);
@@ -250,6 +271,7 @@ public:
         std::vector<Motion> a(N);
         std::vector<ex> ddq(n_, ex(0));
         for (unsigned i = 0; i < N; ++i) {
+            section(i, "acceleration (ABA pass 3)");
             Motion ap = s_.to_child(X_[i], parent_[i] < 0 ? base : a[up(i)]);
             ap = s_.add(ap, c[i]);
             if (moves(i)) {
@@ -266,6 +288,11 @@ public:
     }
 
 private:
+    /// Names the following statements by body and step, as "upper_arm (joint alpha): velocity".
+    void section(unsigned i, const char* step) {
+        const Body& b = model_.bodies[i];
+        p_.section(b.name + (moves(i) ? " (joint " + model_.coordinates[b.joint.coordinate].name + ")" : std::string(" (fixed)")) + ": " + step);
+    }
     static std::size_t at(int position) { return static_cast<std::size_t>(position); }
     unsigned up(unsigned i) const { return static_cast<unsigned>(parent_[i]); }
     bool moves(unsigned i) const { return model_.bodies[i].joint.type != Joint::Type::fixed; }
@@ -301,6 +328,7 @@ private:
     // X_i for every body: its origin, then its joint's motion.
     void joint_transforms() {
         for (unsigned i = 0; i < nbodies(); ++i) {
+            section(i, "joint transform");
             const Body& b = model_.bodies[i];
             // URDF: R = Rz(yaw) Ry(pitch) Rx(roll), parent from joint frame.
             Mat3 R0 = s_.mul(s_.mul(as_mat3(elementary_rotation('z', b.origin_rpy[2])), as_mat3(elementary_rotation('y', b.origin_rpy[1]))),
@@ -324,7 +352,9 @@ private:
 
     // I_i about the body's origin: I_c + m (|c|² 1 − c cᵀ), h = m c.
     void inertias() {
-        for (const Body& b : model_.bodies) {
+        for (unsigned i = 0; i < nbodies(); ++i) {
+            const Body& b = model_.bodies[i];
+            section(i, "inertia about the body origin");
             Inertia I;
             if (b.has_mass) {
                 I.m = p_.let(b.mass);
@@ -356,6 +386,7 @@ std::vector<ex> symbols_of(const Model& m, int which) {  // 0 q, 1 dq, 2 ddq
 
 /// Q(q, dq, u) = Qu + Qd, each entry bound in the program (small: a few terms a coordinate).
 std::vector<ex> program_forces(Program& p, const std::vector<ex>& Q) {
+    p.section("generalized forces");
     std::vector<ex> bound;
     for (const ex& e : Q) bound.push_back(p.let(e));
     return bound;
@@ -436,6 +467,7 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
             GiNaC::exmap along_dq;
             for (unsigned j = 0; j < n; ++j) along_dq[q[j]] = dq[j];
             const std::size_t base = p.statements().size();
+            p.section("directional derivatives");
             Program::Tangents t = p.forward_tangents(along_dq, {}, base);
             std::vector<std::vector<ex>> Mdot(n, std::vector<ex>(n)), V(n, std::vector<ex>(n));
             for (unsigned i = 0; i < n; ++i)
@@ -466,6 +498,7 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
                 seeds[dq[j]] = s[n + j];
             }
             const std::size_t base = p.statements().size();
+            p.section("directional derivatives");
             Program::Tangents t = p.forward_tangents(seeds, {}, base);
             for (unsigned i = 0; i < n; ++i) p.output("dtau", i, p.tangent_of(tau[i], t));
             break;
@@ -476,6 +509,7 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
             GiNaC::exmap seeds;
             for (unsigned j = 0; j < n; ++j) seeds[q[j]] = s[j];
             const std::size_t base = p.statements().size();
+            p.section("directional derivatives");
             Program::Tangents t = p.forward_tangents(seeds, {}, base);
             for (unsigned k = 0; k < n; ++k) p.output("dp", k, p.tangent_of(mom[k], t));
             break;
@@ -494,6 +528,7 @@ Program recursive_program(const Model& model, DynamicsFunction function) {
             for (unsigned i = 0; i < n; ++i) tau[i] = p.let(tau[i] - Q[i]);
             const unsigned nx = 2 * n, nu = static_cast<unsigned>(model.nu());
             const std::size_t base = p.statements().size();
+            p.section("directional derivatives");
             std::vector<std::vector<ex>> A(nx, std::vector<ex>(nx, ex(0))), B(nx, std::vector<ex>(nu, ex(0)));
             for (unsigned i = 0; i < n; ++i) A[i][n + i] = 1;
             for (unsigned k = 0; k < nx; ++k) {
