@@ -30,11 +30,11 @@ constexpr int nu = 1;
 constexpr int nx = 2 * nq;
 constexpr int np = 2;
 
-/// Names of the coordinate, in array order, followed by nullptr.
+/// Names of the coordinates, in array order, followed by nullptr.
 constexpr const char* coordinate_names[] = {"x", nullptr};
-/// Names of the input, in array order, followed by nullptr.
+/// Names of the inputs, in array order, followed by nullptr.
 constexpr const char* input_names[] = {"F", nullptr};
-/// Names of the parameter, in array order, followed by nullptr.
+/// Names of the parameters, in array order, followed by nullptr.
 constexpr const char* parameter_names[] = {"k", "m", nullptr};
 
 /// The model's parameters; the defaults are the model file's values.
