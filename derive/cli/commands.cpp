@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "base/output_files.hpp"
-#include "codegen/codegen.hpp"
+#include "codegen/generate.hpp"
 #include "mechanics/mechanics.hpp"
 #include "checks/model_diff.hpp"
 #include "base/identifiers.hpp"
@@ -151,35 +151,6 @@ GenerateOptions generate_options(const Model& model, const GenerateCommandOption
     return g;
 }
 
-/// The Lagrangian header, after refusing a singular or indefinite M.
-GeneratedHeader lagrangian_header(const Model& model, const GenerateOptions& g, std::size_t max_terms,
-                                  double max_seconds, StageTimer& timer, bool warn_singularities = false) {
-    Mechanics mech = derive_mechanics(model, max_terms, max_seconds);
-    timer.stage("derive");
-    for (std::size_t i = 0; i < model.nq(); ++i)
-        if (mech.M(static_cast<unsigned>(i), static_cast<unsigned>(i)).is_zero())
-            throw InputError(model.coordinates[i].pos, "coordinate '" + model.coordinates[i].name +
-                                                           "' has no inertia (M[" + std::to_string(i) + "," + std::to_string(i) +
-                                                           "] = 0): the mass matrix is singular");
-    std::string where;
-    unsigned pivot = 0;
-    if (!mass_matrix_positive_definite(model, mech.M, where, &pivot))
-        throw InputError(model.coordinates[pivot].pos, "the mass matrix is singular or indefinite in the direction of coordinate '" +
-                                                           model.coordinates[pivot].name + "': " + where);
-    timer.stage("check M");
-    if (warn_singularities) print_warnings(singularity_warnings(model, symbolic_mass_matrix(model, mech.M)));
-    note_symbolic_stage({model.file, 0, 0}, "the generated code (common subexpressions, printing)");
-    GeneratedHeader h = generate_header(model, mech, g);
-    timer.stage("emit (lagrange)");
-    return h;
-}
-
-long forward_dynamics_ops(const GeneratedHeader& h) {
-    for (const auto& s : h.stats)
-        if (s.function == "forward_dynamics") return s.after.total();
-    return 0;
-}
-
 }  // namespace
 
 int run_generate(const CommonOptions& common, const GenerateCommandOptions& options) {
@@ -187,51 +158,14 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
     Model model = load_reporting(options.model);
     timer.stage("load model");
     GenerateOptions g = generate_options(model, options);
-    if (options.formulation == "recursive" && !model.tree_form)
-        throw InputError({options.model, 0, 0}, "--formulation recursive needs tree-form bodies (parent, joint, origin, com); "
-                                                "this model gives world-frame positions");
-    // World-form models have no tree to recurse over; a tree is derived both ways when the
-    // symbolic form stays small ("auto"), and the fewer operations in forward_dynamics win.
-    GeneratedHeader header;
-    std::string formulation = options.formulation;
-    std::vector<CheckResult> checks;
-    if (formulation != "lagrange" && model.tree_form) {
-        checks = numeric_structural_checks(model, 16, model.nq() <= recursive_unrolled_limit);
-        timer.stage("numeric checks");
-        for (const auto& c : checks)
-            if (!c.passed) throw std::logic_error("the recursive formulation fails its own check '" + c.name + "': " + c.detail);
-        print_warnings(singularity_warnings(model, recursive_mass_matrix(model)));
-        header = generate_recursive_header(model, g);
-        timer.stage("emit (recursive)");
-        formulation = "recursive";
-        // Measured on chains: from nq = 3 on the recursive form has fewer operations (and the
-        // symbolic one takes seconds at nq = 4), so only the smallest trees are derived both ways.
-        bool tilted = false;  // origin angles multiply every symbolic entry: the recursive form wins
-        for (const Body& b : model.bodies)
-            for (const auto& a : b.origin_rpy) tilted = tilted || !a.is_zero();
-        if (options.formulation == "auto" && model.nq() <= 3 && !tilted) {
-            // In a child process with a time limit: GiNaC cannot be interrupted, and a tree
-            // with symbolic origin angles can be small in joints yet huge symbolically.
-            StageTimer quiet(false);
-            std::optional<std::string> text = run_in_child(std::min(common.max_seconds, 3.0), [&] {
-                GeneratedHeader h = lagrangian_header(model, g, common.max_terms, common.max_seconds, quiet);
-                return std::to_string(forward_dynamics_ops(h)) + "\n" + h.text;
-            });
-            timer.stage(text ? "lagrange (compared)" : "lagrange (too large, skipped)");
-            // A tie goes to the Lagrangian form: its closed form was chosen at equal counts before
-            // the recursive programs folded constants (spherical_pendulum_tree, 29 and 29).
-            if (text && std::stol(text->substr(0, text->find('\n'))) <= forward_dynamics_ops(header)) {
-                header = lagrangian_header(model, g, common.max_terms, common.max_seconds, quiet);
-                formulation = "lagrange";
-            }
-        }
-    } else {
-        // The symbolic path ends within --max-seconds and --max-memory even inside one long
-        // GiNaC call; the recursive one is linear in the tree's size.
-        Watchdog watchdog(common.max_seconds, common.max_memory, options.model);
-        header = lagrangian_header(model, g, common.max_terms, common.max_seconds, timer, true);
-        formulation = "lagrange";
-    }
+    std::optional<Formulation> formulation = parse_formulation(options.formulation);
+    if (!formulation) throw OptionError("--formulation", "'" + options.formulation + "' is none of auto, lagrange, recursive");
+    GenerateProgress progress;
+    progress.stage = [&](const char* name) { timer.stage(name); };
+    progress.warnings = print_warnings;
+    Generated generated = generate(model, *formulation, g, {common.max_terms, common.max_seconds, common.max_memory}, progress);
+    const GeneratedHeader& header = generated.files;
+    const std::vector<CheckResult>& checks = generated.checks;
     std::error_code ec;
     std::filesystem::create_directories(options.output_dir, ec);
     if (ec) throw OutputError(options.output_dir + ": cannot create folder: " + ec.message());
@@ -241,7 +175,7 @@ int run_generate(const CommonOptions& common, const GenerateCommandOptions& opti
     write_files_atomically(files);
     timer.stage("write");
     if (options.stats) {
-        std::printf("formulation: %s\n", formulation.c_str());
+        std::printf("formulation: %s\n", to_string(generated.formulation).c_str());
         std::printf("%-18s %-62s %s\n", "function", "before optimization", "after");
         for (const auto& s : header.stats)
             std::printf("%-18s %-62s %s\n", s.function.c_str(), s.before.str().c_str(), s.after.str().c_str());

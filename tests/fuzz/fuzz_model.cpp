@@ -3,7 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "codegen/codegen.hpp"
+#include "codegen/lagrangian_code.hpp"
+#include "codegen/recursive_code.hpp"
 #include "mechanics/mechanics.hpp"
 #include "io/model_file.hpp"
 #include "checks/numeric_checks.hpp"

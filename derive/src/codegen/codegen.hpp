@@ -1,11 +1,11 @@
-// The generated code: the embedding API of a model, in C++ or C (see README, "Generated code").
+// What code generation takes and gives, whatever the formulation: options, the files' text, operation counts.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include "codegen/linear_solve.hpp"
-#include "mechanics/mechanics.hpp"
 #include "codegen/op_count.hpp"
 
 namespace derive {
@@ -33,20 +33,8 @@ struct GeneratedHeader {
     std::vector<FunctionStats> stats;
 };
 
-/// The header text for `model`: byte-identical for the same model, whatever the process,
-/// working folder, locale or order of declarations in the model file.
-GeneratedHeader generate_header(const Model& model, const Mechanics& mech, const GenerateOptions& options);
-
-/// Above this many coordinates the recursive header builds forward dynamics, C and the
-/// Jacobian from loops over generated pieces instead of unrolling them (compile time).
-inline constexpr std::size_t recursive_unrolled_limit = 8;
-
-/// The header of a tree-form model from its recursive formulation (no symbolic M, C, G):
-/// cost polynomial in the number of joints.
-GeneratedHeader generate_recursive_header(const Model& model, const GenerateOptions& options);
-
 /// The solve method chosen when the user does not choose: by measurement (bench/), the
 /// closed form for nq ≤ 3, LDLᵀ above.
-SolveMethod default_solve_method(std::size_t nq);
+inline SolveMethod default_solve_method(std::size_t nq) { return nq <= 3 ? SolveMethod::closed_form : SolveMethod::ldlt; }
 
 }  // namespace derive
