@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-#include "codegen/codegen.hpp"
+#include "codegen/lagrangian_code.hpp"
 #include "io/load_model.hpp"
 #include "mechanics/mechanics.hpp"
 #include "test_support.hpp"
