@@ -20,7 +20,7 @@ target_link_libraries(derive_base PUBLIC Threads::Threads)
 target_include_directories(derive_base PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 
 derive_layer(symbolic DEPENDS base
-  SOURCES cse.cpp expression_parser.cpp expression_text.cpp notation.cpp printer.cpp printer_mathml.cpp real_constants.cpp trig_canonical.cpp)
+  SOURCES cse.cpp expression_parser.cpp expression_text.cpp lowering.cpp notation.cpp printer.cpp printer_mathml.cpp real_constants.cpp trig_canonical.cpp)
 target_link_libraries(derive_symbolic PUBLIC PkgConfig::GINAC PkgConfig::CLN)
 
 derive_layer(model DEPENDS symbolic SOURCES dimensions.cpp generalized_forces.cpp model.cpp units.cpp validate.cpp)

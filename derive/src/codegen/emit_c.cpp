@@ -29,7 +29,7 @@ void definition(std::ostringstream& out, const ModelCode& code, const FunctionCo
     std::set<std::string> used = f.arguments_used();
     for (const auto& a : f.arguments)
         if (!used.count(a.name)) out << "    (void)" << a.name << ";\n";
-    for (const auto& l : body_lines(f, {Syntax::c, "const double ", "->"})) out << "    " << l << "\n";
+    for (const auto& l : body_lines(f, {CLanguage::c, "const double ", "->"})) out << "    " << l << "\n";
     out << "}\n\n";
 }
 

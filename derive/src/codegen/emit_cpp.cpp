@@ -76,7 +76,7 @@ void function(std::ostringstream& out, const FunctionCode& f) {
     std::set<std::string> used = f.arguments_used();
     for (const auto& a : f.arguments)
         if (!used.count(a.name)) out << "    static_cast<void>(" << a.name << ");\n";
-    for (const auto& l : body_lines(f, {Syntax::cpp, "const T ", "."})) out << "    " << l << "\n";
+    for (const auto& l : body_lines(f, {CLanguage::cpp, "const T ", "."})) out << "    " << l << "\n";
     out << "}\n\n";
     if (f.has_prepared) prepared_function(out, f);
 }

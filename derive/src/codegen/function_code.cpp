@@ -36,39 +36,32 @@ CodeStatement CodeStatement::comment(const std::string& text) {
 
 namespace {
 
-void note_uses(const ex& e, const InputSlots& inputs, std::set<std::string>& arguments, std::set<std::string>& functions) {
-    if (GiNaC::is_a<GiNaC::symbol>(e)) {
-        auto it = inputs.find(e);
-        if (it != inputs.end()) arguments.insert(it->second.argument);
-        return;
+void note_arguments(const ex& e, const InputSlots& inputs, std::set<std::string>& arguments) {
+    for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::symbol>(*it)) continue;
+        auto slot = inputs.find(*it);
+        if (slot != inputs.end()) arguments.insert(slot->second.argument);
     }
-    if (GiNaC::is_a<GiNaC::function>(e)) functions.insert(GiNaC::ex_to<GiNaC::function>(e).get_name());
-    if (GiNaC::is_a<GiNaC::power>(e) && !(GiNaC::is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer())) {
-        // The printers write x^(±1/2) with sqrt (a negative exponent as a division), others with pow.
-        bool half = e.op(1).is_equal(GiNaC::numeric(1, 2)) || e.op(1).is_equal(GiNaC::numeric(-1, 2));
-        functions.insert(half ? "sqrt" : "pow");
-    }
-    for (std::size_t i = 0; i < e.nops(); ++i) note_uses(e.op(i), inputs, arguments, functions);
 }
 
 }  // namespace
 
 std::set<std::string> FunctionCode::arguments_used() const {
-    std::set<std::string> used, functions;
+    std::set<std::string> used;
     if (!loops.empty()) {
         for (const auto& a : arguments) used.insert(a.name);
         return used;
     }
     for (const auto& st : statements) {
         if (st.kind == CodeStatement::Kind::store || st.kind == CodeStatement::Kind::fill) used.insert(st.array);
-        note_uses(st.value, inputs, used, functions);
+        note_arguments(st.value, inputs, used);
     }
     return used;
 }
 
 std::vector<std::string> FunctionCode::functions_called() const {
-    std::set<std::string> read, functions;
-    for (const auto& st : statements) note_uses(st.value, inputs, read, functions);
+    std::set<std::string> functions;
+    for (const auto& st : statements) add_calls(lower_to_c(st.value), functions);
     std::vector<std::string> out;
     for (const char* f : {"sin", "cos", "tan", "sqrt", "pow", "exp", "log", "abs"})
         if (functions.count(f)) out.push_back(f);
@@ -197,8 +190,8 @@ std::string expand_loops(const std::string& line, const std::string& conversion,
 
 std::vector<std::string> body_lines(const FunctionCode& function, const Dialect& dialect) {
     std::unordered_map<ex, std::string, std::hash<GiNaC::ex>, GiNaC::ex_is_equal> locals;
-    PrintStyle style;
-    style.syntax = dialect.syntax;
+    CStyle style;
+    style.language = dialect.language;
     style.symbol_name = [&](const GiNaC::symbol& s) -> std::string {
         if (auto it = function.inputs.find(s); it != function.inputs.end()) {
             const InputSlot& slot = it->second;
@@ -209,7 +202,7 @@ std::vector<std::string> body_lines(const FunctionCode& function, const Dialect&
     };
     std::vector<std::string> lines;
     for (const auto& st : function.statements) {
-        std::string value = print_expression(st.value, style);
+        std::string value = print_c(st.value, style);
         switch (st.kind) {
             case CodeStatement::Kind::local:
                 lines.push_back(dialect.local_declaration + st.name + " = " + value + ";");

@@ -11,7 +11,7 @@
 
 #include "model/model.hpp"
 #include "codegen/op_count.hpp"
-#include "symbolic/printer.hpp"
+#include "symbolic/lowering.hpp"
 #include "recursive/program.hpp"
 
 namespace derive {
@@ -75,7 +75,8 @@ struct FunctionCode {
 
     /// Argument names that the statements read or write (loop bodies use all of theirs).
     std::set<std::string> arguments_used() const;
-    /// The math functions the statements call, in one fixed order (sin, cos, tan, sqrt, pow, exp, log, abs).
+    /// The math functions the statements call as lowered (lower_to_c), in one fixed order
+    /// (sin, cos, tan, sqrt, pow, exp, log, abs).
     std::vector<std::string> functions_called() const;
 };
 
@@ -118,10 +119,10 @@ void append_program(FunctionCode& function, const Program& program);
 std::string expand_loops(const std::string& line, const std::string& conversion, const std::string& scalar,
                          const std::string& detail, const std::string& api);
 
-/// How a C-family language spells a straight-line body: the syntax of expressions, the
+/// How a C-family language spells a straight-line body: the language of expressions, the
 /// declaration of a temporary ("const T "), the access to a parameter member ("." or "->").
 struct Dialect {
-    Syntax syntax;
+    CLanguage language;
     std::string local_declaration, member_access;
 };
 

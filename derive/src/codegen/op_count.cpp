@@ -1,12 +1,12 @@
-// Mirrors the C++ printer's choices so that the counts describe the emitted code.
+// Operation counts read from the lowered form, the one the C family prints.
 #include "codegen/op_count.hpp"
 
 #include <sstream>
+#include <unordered_map>
 
 namespace derive {
 
 using GiNaC::ex;
-using GiNaC::numeric;
 
 OpCount& OpCount::operator+=(const OpCount& o) {
     additions += o.additions;
@@ -27,55 +27,57 @@ std::string OpCount::str() const {
     return s.str();
 }
 
-OpCount count_operations(const ex& e) {
-    OpCount c;
-    if (GiNaC::is_a<GiNaC::add>(e)) {
-        c.additions += static_cast<long>(e.nops()) - 1;
-        for (std::size_t i = 0; i < e.nops(); ++i) c += count_operations(e.op(i));
-    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
-        long factors = 0, divisors = 0;
-        for (std::size_t i = 0; i < e.nops(); ++i) {
-            ex f = e.op(i);
-            if (GiNaC::is_a<GiNaC::numeric>(f)) {
-                numeric n = GiNaC::ex_to<numeric>(f);
-                if (n != 1 && n != -1) ++factors;  // ±1 is a sign, folded into an add or a negation
-            } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
-                       GiNaC::ex_to<numeric>(f.op(1)).is_negative()) {
-                ++divisors;
-                c += count_operations(GiNaC::pow(f.op(0), -f.op(1)));
-            } else {
-                ++factors;
-                c += count_operations(f);
-            }
-        }
-        c.multiplications += factors > 0 ? factors - 1 : 0;
-        c.multiplications += divisors > 1 ? divisors - 1 : 0;  // a/(x*y)
-        c.divisions += divisors > 0 ? 1 : 0;
-    } else if (GiNaC::is_a<GiNaC::power>(e)) {
-        ex base = e.op(0), exponent = e.op(1);
-        c += count_operations(base);
-        if (exponent.is_equal(numeric(1, 2))) {
-            ++c.sqrt_calls;
-        } else if (GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_integer()) {
-            long n = GiNaC::ex_to<numeric>(exponent).to_long();
-            if (n < 0) {
-                ++c.divisions;
-                n = -n;
-            }
-            c.multiplications += n - 1;
-        } else {
-            ++c.other_calls;
-        }
-    } else if (GiNaC::is_a<GiNaC::function>(e)) {
-        std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-        if (name == "sin" || name == "cos" || name == "tan") {
-            ++c.trig_calls;
-        } else {
-            ++c.other_calls;
-        }
-        for (std::size_t i = 0; i < e.nops(); ++i) c += count_operations(e.op(i));
+namespace {
+
+// Memoized per node: a lowered DAG can have far more paths than nodes.
+class Counter {
+public:
+    const OpCount& count(const CExpr& e) {
+        auto hit = memo_.find(e.get());
+        if (hit != memo_.end()) return hit->second;
+        OpCount c = count_uncached(*e);
+        return memo_.emplace(e.get(), c).first->second;
     }
-    return c;
-}
+
+private:
+    OpCount count_uncached(const CNode& e) {
+        using Kind = CNode::Kind;
+        OpCount c;
+        for (const auto& o : e.operands) c += count(o);
+        const long n = static_cast<long>(e.operands.size());
+        switch (e.kind) {
+            case Kind::sum: c.additions += n - 1; break;
+            case Kind::product: c.multiplications += n - 1; break;
+            case Kind::repeated: {
+                OpCount base = count(e.operands[0]);
+                for (long i = 1; i < e.count; ++i) c += base;  // the text repeats the base
+                c.multiplications += e.count - 1;
+                break;
+            }
+            case Kind::quotient:
+                c.divisions += 1;
+                c.multiplications += n - 2;  // a/(x*y)
+                break;
+            case Kind::call:
+                if (e.name == "sin" || e.name == "cos" || e.name == "tan") ++c.trig_calls;
+                else if (e.name == "sqrt") ++c.sqrt_calls;
+                else ++c.other_calls;
+                break;
+            case Kind::symbol:
+            case Kind::number:
+            case Kind::negate:
+            case Kind::verbatim: break;
+        }
+        return c;
+    }
+
+    std::unordered_map<const CNode*, OpCount> memo_;
+};
+
+}  // namespace
+
+OpCount count_operations(const CExpr& e) { return Counter().count(e); }
+
+OpCount count_operations(const ex& e) { return count_operations(lower_to_c(e)); }
 
 }  // namespace derive

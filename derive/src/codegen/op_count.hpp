@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/lowering.hpp"
+
 namespace derive {
 
 struct OpCount {
@@ -16,9 +18,13 @@ struct OpCount {
     std::string str() const;
 };
 
-/// Counts the operations of `e` as the C++ printer emits it (integer powers as repeated
-/// multiplication, rational coefficients as one multiplication, x^-n as one division).
-/// Shared subtrees count each time they occur: pass CSE output to count with sharing.
+/// Counts the operations of a lowered expression, which is what the C family prints: every
+/// add or subtraction, multiplication (x^n written as x*...*x is n - 1, and the base's own
+/// operations n times), division, and call (sin/cos/tan, sqrt, others such as pow, exp, abs).
+/// Negations are free. A shared node counts each time the text repeats it: pass CSE output to
+/// count with sharing.
+OpCount count_operations(const CExpr& e);
+/// count_operations(lower_to_c(e)).
 OpCount count_operations(const GiNaC::ex& e);
 
 }  // namespace derive

@@ -1,4 +1,4 @@
-// One recursive printer; the syntax decides literals, powers, functions and fractions.
+// One recursive printer of GiNaC text and LaTeX; the syntax decides literals, powers, functions and fractions.
 #include "symbolic/printer.hpp"
 
 #include <algorithm>
@@ -39,9 +39,11 @@ bool factor_before(const std::string& a, const std::string& b) {
     return la != lb ? la < lb : a < b;
 }
 
-class Printer {
+}  // namespace
+
+class TextPrinter {
 public:
-    explicit Printer(const PrintStyle& style) : style_(style) {}
+    explicit TextPrinter(const PrintStyle& style) : style_(style) {}
 
     // Every node is printed once: a sum or product needs each operand's text and its order
     // key, and without the memo a nested expression costs 2^depth.
@@ -63,12 +65,11 @@ private:
         if (GiNaC::is_a<GiNaC::function>(e)) {
             std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
             if (style_.syntax == Syntax::latex) name = "\\" + name;
-            if (style_.syntax == Syntax::c && name == "abs") name = "fabs";  // C's abs is for int
             std::string out = name + "(";
             for (std::size_t i = 0; i < e.nops(); ++i) out += (i ? ", " : "") + print(e.op(i)).text;
             return {out + ")", 3};
         }
-        if (e.is_equal(GiNaC::Pi)) return {style_.syntax == Syntax::latex ? "\\pi" : code() ? literal(3.141592653589793238) : "Pi", 3};
+        if (e.is_equal(GiNaC::Pi)) return {style_.syntax == Syntax::latex ? "\\pi" : "Pi", 3};
         std::ostringstream s;
         s << e;
         return {s.str(), 3};
@@ -80,17 +81,12 @@ private:
         return s.get_name();
     }
 
-    bool code() const { return style_.syntax == Syntax::cpp || style_.syntax == Syntax::c; }
-    std::string literal(double v) const {
-        return style_.syntax == Syntax::c ? double_literal(v) : style_.scalar + "(" + double_literal(v) + ")";
-    }
-
     static std::string wrap(const Printed& p, int need) { return p.level < need ? "(" + p.text + ")" : p.text; }
 
-    // The order key is always the GiNaC-syntax text, so all three syntaxes order alike.
+    // The order key is always the GiNaC-syntax text, so all syntaxes, and the C lowering, order alike.
     std::string key(const ex& e) {
         if (style_.syntax == Syntax::ginac) return print(e).text;
-        if (!plain_) plain_ = std::make_unique<Printer>(plain_style_);
+        if (!plain_) plain_ = std::make_unique<TextPrinter>(plain_style_);
         return plain_->print(e).text;
     }
 
@@ -98,21 +94,19 @@ private:
     std::string power_key(const ex& base, const ex& exponent) {
         if (style_.syntax == Syntax::ginac) return print_power(base, exponent).text;
         PrintStyle plain;
-        return Printer(plain).print_power(base, exponent).text;
+        return TextPrinter(plain).print_power(base, exponent).text;
     }
 
     Printed print_numeric(const numeric& n) {
         bool negative = n.is_negative();
         numeric a = negative ? numeric(-n) : n;
         std::string t;
-        if (code()) {
-            t = literal(a.to_double());
-        } else if (style_.syntax == Syntax::latex && !a.is_integer() && a.is_rational()) {
+        if (style_.syntax == Syntax::latex && !a.is_integer() && a.is_rational()) {
             t = "\\frac{" + text_of(a.numer()) + "}{" + text_of(a.denom()) + "}";
         } else {
             t = text_of(a);
         }
-        bool atom = code() || (a.is_integer() || style_.syntax == Syntax::latex);
+        bool atom = a.is_integer() || style_.syntax == Syntax::latex;
         if (negative) return {"-" + t, 0};
         return {t, atom ? 3 : 1};
     }
@@ -173,6 +167,9 @@ public:
         return negative;
     }
 
+    // The key of base^exponent as written; public for PrintOrder.
+    std::string written_power_key(const ex& base, const ex& exponent) { return power_key(base, exponent); }
+
 private:
     static bool is_integer_power_of_sum(const ex& f) {
         return GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::add>(f.op(0)) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
@@ -215,14 +212,11 @@ private:
 
         std::string times = style_.syntax == Syntax::latex ? " " : "*";
         std::string num_text, den_text;
-        bool exact = !code();
-        // C++: one literal factor (1/2 → T(0.5)), no division by constants.
-        if (!exact && coeff != 1) num_text = literal(coeff.to_double());
-        if (exact && (coeff.numer() != 1 || (numer.empty() && style_.syntax != Syntax::latex))) num_text = text_of(coeff.numer());
+        if (coeff.numer() != 1 || (numer.empty() && style_.syntax != Syntax::latex)) num_text = text_of(coeff.numer());
         for (const auto& f : numer) num_text += (num_text.empty() ? "" : times) + f.second;
-        if (exact && coeff.denom() != 1) den_text = text_of(coeff.denom());
+        if (coeff.denom() != 1) den_text = text_of(coeff.denom());
         for (const auto& f : denom) den_text += (den_text.empty() ? "" : times) + f.second;
-        if (num_text.empty()) num_text = code() ? literal(1) : "1";
+        if (num_text.empty()) num_text = "1";
 
         std::string out;
         if (den_text.empty()) {
@@ -231,7 +225,7 @@ private:
             out = "\\frac{" + num_text + "}{" + den_text + "}";
         } else {
             out = num_text;
-            std::size_t parts = denom.size() + (exact && coeff.denom() != 1 ? 1 : 0);
+            std::size_t parts = denom.size() + (coeff.denom() != 1 ? 1 : 0);
             out += "/" + (parts > 1 ? "(" + den_text + ")" : den_text);
         }
         return {(negative ? "-" : "") + out, negative ? 0 : 1};
@@ -247,24 +241,11 @@ private:
         }
         if (exponent.is_equal(GiNaC::numeric(1, 2)))
             return {(style_.syntax == Syntax::latex ? "\\sqrt{" + print(base).text + "}" : "sqrt(" + print(base).text + ")"), 3};
-        // x^(-1/2) as 1/sqrt(x), as function_code's note_uses expects (smoothed Coulomb friction
-        // has it): no pow() call, and the same sqrt the rest of the function uses.
-        if (code() && exponent.is_equal(GiNaC::numeric(-1, 2))) return {literal(1) + "/" + print_power(base, GiNaC::numeric(1, 2)).text, 1};
         bool integer = GiNaC::is_a<GiNaC::numeric>(exponent) && GiNaC::ex_to<numeric>(exponent).is_integer();
         if (integer && GiNaC::ex_to<numeric>(exponent).is_negative()) {
             Printed inv = print_power(base, -exponent);
             if (style_.syntax == Syntax::latex) return {"\\frac{1}{" + inv.text + "}", 3};
-            return {(code() ? literal(1) : "1") + "/" + wrap(inv, 2), 1};
-        }
-        if (code()) {
-            if (integer) {
-                // Integer powers as multiplications: no pow() call for x^2, x^3.
-                long n = GiNaC::ex_to<numeric>(exponent).to_long();
-                std::string b = wrap(print(base), 3), out = b;
-                for (long i = 1; i < n; ++i) out += "*" + b;
-                return {out, n > 1 ? 1 : 3};
-            }
-            return {"pow(" + print(base).text + ", " + print(exponent).text + ")", 3};
+            return {"1/" + wrap(inv, 2), 1};
         }
         if (style_.syntax == Syntax::latex) {
             Printed b = print(base);
@@ -274,13 +255,19 @@ private:
         return {wrap(print(base), 3) + "^" + wrap(print(exponent), 3), 2};
     }
 
-    const PrintStyle& style_;
+    const PrintStyle style_;  // a copy: PrintOrder passes a temporary
     std::unordered_map<ex, Printed, std::hash<ex>, GiNaC::ex_is_equal> memo_;
     PrintStyle plain_style_;
-    std::unique_ptr<Printer> plain_;  // prints the order keys of the other syntaxes
+    std::unique_ptr<TextPrinter> plain_;  // prints the order keys of LaTeX
 };
 
-}  // namespace
+PrintOrder::PrintOrder() : plain_(std::make_unique<TextPrinter>(PrintStyle{})) {}
+PrintOrder::~PrintOrder() = default;
+
+std::string PrintOrder::key(const ex& e) { return plain_->print(e).text; }
+std::string PrintOrder::power_key(const ex& base, const ex& exponent) { return plain_->written_power_key(base, exponent); }
+bool PrintOrder::negate_sum(const ex& sum) { return plain_->negate_sum(sum); }
+bool PrintOrder::factor_before(const std::string& a, const std::string& b) { return derive::factor_before(a, b); }
 
 std::string double_literal(double v) {
     char buf[40];
@@ -294,11 +281,11 @@ std::string double_literal(double v) {
     return s;
 }
 
-std::string print_expression(const GiNaC::ex& e, const PrintStyle& style) { return Printer(style).print(e).text; }
+std::string print_expression(const GiNaC::ex& e, const PrintStyle& style) { return TextPrinter(style).print(e).text; }
 
 bool prints_negated(const GiNaC::ex& sum) {
     PrintStyle plain;
-    return GiNaC::is_a<GiNaC::add>(sum) && Printer(plain).negate_sum(sum);
+    return GiNaC::is_a<GiNaC::add>(sum) && TextPrinter(plain).negate_sum(sum);
 }
 
 std::string stable_print(const GiNaC::ex& e) { return print_expression(e, PrintStyle{}); }

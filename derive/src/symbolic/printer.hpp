@@ -1,9 +1,10 @@
-// Printing expressions in a reproducible order, as GiNaC text, LaTeX or C++.
+// Printing expressions in a reproducible order, as GiNaC text or LaTeX; the operand order every printer shares.
 #pragma once
 
 #include <ginac/ginac.h>
 
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace derive {
@@ -11,16 +12,14 @@ namespace derive {
 /// GiNaC orders the operands of sums and products by hash values seeded from addresses that
 /// change with every process (ASLR), so its own printing is not reproducible. These printers
 /// sort operands by their GiNaC-syntax text instead (numeric factors first, sin/cos last):
-/// the same expression prints the same in every process. `c` is `cpp` for C99 and double:
-/// bare literals, fabs.
-enum class Syntax { ginac, latex, cpp, c };
+/// the same expression prints the same in every process. The C family prints through
+/// lower_to_c (symbolic/lowering.hpp) in the same order.
+enum class Syntax { ginac, latex };
 
 struct PrintStyle {
     Syntax syntax = Syntax::ginac;
     /// Name of a symbol in the output; by default its GiNaC name (LaTeX: tex_symbol of it).
     std::function<std::string(const GiNaC::symbol&)> symbol_name;
-    /// C++ only: the scalar type that wraps every literal, e.g. T(0.5) (C prints 0.5).
-    std::string scalar = "T";
 };
 
 std::string print_expression(const GiNaC::ex& e, const PrintStyle& style);
@@ -34,6 +33,30 @@ bool prints_negated(const GiNaC::ex& sum);
 std::string stable_print(const GiNaC::ex& e);
 /// LaTeX, each symbol's name written by tex_symbol (notation.hpp).
 std::string latex_print(const GiNaC::ex& e);
+
+class TextPrinter;
+
+/// The order and signs every printer gives operands, from the GiNaC-syntax text of each
+/// (memoized, so keep one object for the parts of one expression).
+class PrintOrder {
+public:
+    PrintOrder();
+    ~PrintOrder();
+    PrintOrder(const PrintOrder&) = delete;
+    PrintOrder& operator=(const PrintOrder&) = delete;
+
+    /// The order key of an operand: its GiNaC-syntax text.
+    std::string key(const GiNaC::ex& e);
+    /// The key of base^exponent as written, a power GiNaC would not build (a negated sum's).
+    std::string power_key(const GiNaC::ex& base, const GiNaC::ex& exponent);
+    /// True when `sum` is printed negated, its sign moved out (see prints_negated).
+    bool negate_sum(const GiNaC::ex& sum);
+    /// Factors in printed order: plain ones before sin/cos ones, case-insensitive by key within each.
+    static bool factor_before(const std::string& a, const std::string& b);
+
+private:
+    std::unique_ptr<TextPrinter> plain_;
+};
 
 /// Shortest decimal text that reads back as exactly the double nearest to `v`.
 std::string double_literal(double v);
