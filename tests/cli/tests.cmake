@@ -1,9 +1,10 @@
 # The derive command as users run it: every subcommand and option, exit statuses, bad models
 # (each file in data/bad_models states its message on line 1), the checked-in files' freshness,
-# header text, limits, URDF import round trips, and C output.
+# header text, --stats pinned whole, limits, URDF import round trips, and C output.
 derive_add_test(cli/test_cli)
 derive_add_test(cli/test_bad_models)
 derive_add_test(cli/test_generated_files)
+derive_add_test(cli/test_stats)
 derive_add_test(cli/test_header_text)
 derive_add_test(cli/test_limits)
 derive_add_test(cli/test_urdf_roundtrip)
