@@ -42,7 +42,7 @@ void prepared_function(std::ostringstream& out, const FunctionCode& f) {
             out << "    static_cast<void>(" << a.name << ");\n";
         }
     }
-    for (const auto& l : body_lines(body, {Syntax::cpp, "const T ", "."})) out << "    " << l << "\n";
+    for (const auto& l : body_lines(body, {CLanguage::cpp, "const T ", "."})) out << "    " << l << "\n";
     out << "}\n\n";
 }
 
@@ -60,7 +60,7 @@ void prepare(std::ostringstream& out, const ModelCode& code) {
         << "/// The Prepared<T> of p.\ntemplate <class T>\nDERIVE_HOST_DEVICE inline Prepared<T> prepare(const Params<T>& p) noexcept {\n";
     for (const auto& fn : f.functions_called()) out << "    using std::" << fn << ";\n";
     out << "    Prepared<T> pp{};\n    pp.p = p;\n";
-    for (const auto& l : body_lines(f, {Syntax::cpp, "const T ", "."})) out << "    " << l << "\n";
+    for (const auto& l : body_lines(f, {CLanguage::cpp, "const T ", "."})) out << "    " << l << "\n";
     out << "    return pp;\n}\n\n";
 }
 
