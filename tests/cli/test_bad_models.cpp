@@ -3,7 +3,6 @@
 // line what derive must say; a few inputs (empty, huge, deeply nested) are made here.
 #include <doctest/doctest.h>
 
-#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -16,17 +15,6 @@
 using namespace test_support;
 
 namespace {
-
-std::vector<std::string> files_in(const std::string& dir) {
-    std::vector<std::string> out;
-    if (DIR* d = ::opendir(dir.c_str())) {
-        while (dirent* e = ::readdir(d))
-            if (e->d_name[0] != '.') out.emplace_back(e->d_name);
-        ::closedir(d);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
 
 /// Runs `derive generate` on `model` into a fresh folder; the folder must stay empty.
 RunResult generate_into_empty(const std::string& model, const std::string& tag) {

@@ -1,7 +1,6 @@
 // The checked-in generated headers are fresh, and generation is byte-reproducible.
 #include <doctest/doctest.h>
 
-#include <dirent.h>
 
 #include <algorithm>
 #include <regex>
@@ -12,19 +11,7 @@
 using namespace test_support;
 
 namespace {
-std::vector<std::string> model_files() {
-    std::vector<std::string> files;
-    std::string dir = source_path("derive/models");
-    if (DIR* d = ::opendir(dir.c_str())) {
-        while (dirent* e = ::readdir(d)) {
-            std::string name = e->d_name;
-            if (name.size() > 5 && name.substr(name.size() - 5) == ".toml") files.push_back(name);
-        }
-        ::closedir(d);
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
+std::vector<std::string> model_files() { return files_in(source_path("derive/models"), ".toml"); }
 
 std::string without_first_line(const std::string& s) { return s.substr(s.find('\n') + 1); }
 }  // namespace

@@ -1,11 +1,15 @@
 // Helpers shared by the tests: paths into the source tree, running the CLI.
 #pragma once
 
+#include <dirent.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +22,27 @@ inline std::string read_file(const std::string& path) {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+/// The names in folder `dir` (dot files left out), sorted; empty when it cannot be read.
+inline std::vector<std::string> files_in(const std::string& dir) {
+    std::vector<std::string> out;
+    if (DIR* d = ::opendir(dir.c_str())) {
+        while (dirent* e = ::readdir(d))
+            if (e->d_name[0] != '.') out.emplace_back(e->d_name);
+        ::closedir(d);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+/// The names in `dir` that end in `suffix` (".toml"), sorted.
+inline std::vector<std::string> files_in(const std::string& dir, const std::string& suffix) {
+    std::vector<std::string> out;
+    for (std::string& name : files_in(dir))
+        if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+            out.push_back(std::move(name));
+    return out;
 }
 
 inline void write_file(const std::string& path, const std::string& text) {

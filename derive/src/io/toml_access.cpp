@@ -3,7 +3,8 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
+
+#include "symbolic/expression_text.hpp"
 
 namespace derive::toml_access {
 namespace {
@@ -116,12 +117,6 @@ std::string type_name(const toml::node& node) {
     }
 }
 
-std::string format_double(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
-
 SourcePos Document::pos_of(const toml::node& node) const {
     const auto& b = node.source().begin;
     return {file_, static_cast<int>(b.line), static_cast<int>(b.column)};
@@ -189,7 +184,7 @@ double Document::finite_number(const toml::node& node, const std::string& what) 
     } else {
         throw InputError(pos_of(node), what + " must be a number, not " + type_name(node));
     }
-    if (!std::isfinite(v)) throw InputError(pos_of(node), what + " must be finite, got " + format_double(v));
+    if (!std::isfinite(v)) throw InputError(pos_of(node), what + " must be finite, got " + format_number(v));
     return v;
 }
 

@@ -17,7 +17,6 @@ namespace derive::toml_access {
 toml::table parse(const std::string& text, const std::string& file, const std::string& kind);
 
 std::string type_name(const toml::node& node);
-std::string format_double(double v);
 
 /// The place in the file of byte `offset` of a string's decoded value.
 using StringPositions = std::function<SourcePos(std::size_t offset)>;

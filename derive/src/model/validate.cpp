@@ -5,22 +5,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "model/dimensions.hpp"
 #include "model/generalized_forces.hpp"
+#include "symbolic/expression_text.hpp"
 
 namespace derive {
 namespace {
 
 /// A number in a message: six significant digits, as the model reader prints the numbers it refuses.
-std::string short_number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
-
 std::string to_string(const GiNaC::ex& e) {
     std::ostringstream s;
     s << e;
@@ -52,9 +46,9 @@ private:
                 double v = value_of(value, pos, ctx + " '" + key + "'");
                 if (positive && !(v > 0))
                     throw InputError(pos, ctx + " '" + key + "' must be positive (the velocity over which Coulomb friction "
-                                          "changes sign), got " + short_number(v));
+                                          "changes sign), got " + format_number(v));
                 if (!positive && !(v >= 0))
-                    throw InputError(pos, ctx + " '" + key + "' must not be negative (it would add energy), got " + short_number(v));
+                    throw InputError(pos, ctx + " '" + key + "' must not be negative (it would add energy), got " + format_number(v));
             };
             constant("damping", c.damping, c.damping_pos, false);
             constant("coulomb", c.coulomb, c.coulomb_pos, false);
@@ -178,20 +172,20 @@ private:
             bool mass = p.dimension == Dimension::mass();
             if ((mass || p.dimension == Dimension::length()) && !(p.value > 0))
                 throw InputError(p.pos, "parameter '" + p.name + "' is a " + (mass ? "mass" : "length") + " and must be positive, got " +
-                                            short_number(p.value));
+                                            format_number(p.value));
         }
         for (const Body& b : model_.bodies) {
             std::string ctx = "body '" + b.name + "'";
             if (b.has_mass) {
                 if (state_dependent(b.mass)) throw InputError(b.mass_pos, ctx + " mass must not depend on the state");
                 double m = value_of(b.mass, b.mass_pos, ctx + " mass");
-                if (!(m > 0)) throw InputError(b.mass_pos, ctx + " mass must be positive, got " + short_number(m));
+                if (!(m > 0)) throw InputError(b.mass_pos, ctx + " mass must be positive, got " + format_number(m));
             }
             if (b.rotation == Body::Rotation::scalar) {
                 const SourcePos& pos = b.axis_inertia_pos;
                 if (state_dependent(b.axis_inertia)) throw InputError(pos, ctx + " moment of inertia must not depend on the state");
                 double I = value_of(b.axis_inertia, pos, ctx + " moment of inertia");
-                if (!(I >= 0)) throw InputError(pos, ctx + " moment of inertia must not be negative, got " + short_number(I));
+                if (!(I >= 0)) throw InputError(pos, ctx + " moment of inertia must not be negative, got " + format_number(I));
             }
             if (b.rotation == Body::Rotation::tensor) validate_inertia_tensor(b, b.inertia_pos, ctx);
         }
@@ -242,11 +236,11 @@ private:
         Eigen::Vector3d k = eig.eigenvalues();  // ascending
         double scale = std::max(1e-300, k.cwiseAbs().maxCoeff());
         if (k(0) < -1e-12 * scale)
-            throw InputError(pos, ctx + " inertia tensor is not positive semi-definite (principal moment " + short_number(k(0)) + ")");
+            throw InputError(pos, ctx + " inertia tensor is not positive semi-definite (principal moment " + format_number(k(0)) + ")");
         // Principal moments of a real body obey the triangle inequality: k0 + k1 >= k2.
         if (k(0) + k(1) < k(2) * (1 - 1e-9))
-            throw InputError(pos, ctx + " inertia tensor breaks the triangle inequality (principal moments " + short_number(k(0)) + ", " +
-                                      short_number(k(1)) + ", " + short_number(k(2)) + "): no rigid body has it");
+            throw InputError(pos, ctx + " inertia tensor breaks the triangle inequality (principal moments " + format_number(k(0)) + ", " +
+                                      format_number(k(1)) + ", " + format_number(k(2)) + "): no rigid body has it");
     }
 
     Model& model_;

@@ -1,6 +1,8 @@
 // Expressions and matrices as one-line text, in the printer's stable term order.
 #include "symbolic/expression_text.hpp"
 
+#include <cstdio>
+
 #include "symbolic/printer.hpp"
 
 namespace derive {
@@ -24,6 +26,12 @@ std::string format_matrix(const matrix& m) {
         out += "]";
     }
     return out + "]";
+}
+
+std::string format_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
 }
 
 }  // namespace derive

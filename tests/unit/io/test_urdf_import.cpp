@@ -4,7 +4,6 @@
 
 #include <toml++/toml.h>
 
-#include <dirent.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,17 +27,6 @@ const char* kr5_path = "/usr/share/doc/dart/data/urdf/KR5/KR5 sixx R650.urdf";
 const char* wam_path = "/usr/share/doc/dart/data/urdf/wam/wam.urdf";
 
 std::string data(const std::string& name) { return source_path("tests/data/urdf/" + name); }
-
-std::vector<std::string> files_in(const std::string& dir) {
-    std::vector<std::string> out;
-    if (DIR* d = ::opendir(dir.c_str())) {
-        while (dirent* e = ::readdir(d))
-            if (e->d_name[0] != '.') out.emplace_back(e->d_name);
-        ::closedir(d);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
 
 std::vector<std::string> coordinate_names(const toml::table& t) {
     std::vector<std::string> names;

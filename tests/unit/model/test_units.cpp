@@ -1,7 +1,6 @@
 // Units and dimensions: UDUNITS-2 parsing, the propagation rules, and the checks of model files.
 #include <doctest/doctest.h>
 
-#include <dirent.h>
 
 #include <algorithm>
 #include <vector>
@@ -15,6 +14,7 @@
 using namespace derive;
 using GiNaC::ex;
 using GiNaC::symbol;
+using test_support::files_in;
 using test_support::source_path;
 
 namespace {
@@ -49,14 +49,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 std::vector<std::string> toml_files_in(const std::string& dir) {
     std::vector<std::string> out;
-    if (DIR* d = ::opendir(source_path(dir).c_str())) {
-        while (dirent* e = ::readdir(d)) {
-            std::string name = e->d_name;
-            if (name.size() > 5 && name.substr(name.size() - 5) == ".toml") out.push_back(dir + "/" + name);
-        }
-        ::closedir(d);
-    }
-    std::sort(out.begin(), out.end());
+    for (const std::string& name : files_in(source_path(dir), ".toml")) out.push_back(dir + "/" + name);
     return out;
 }
 
